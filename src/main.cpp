@@ -1,0 +1,349 @@
+static const char help[] =
+  "csph: one-dimensional Lagrangian SPH with Riemann solutions at the particle contacts (the contact\n"
+  "algorithm of Parshikov & Medin 2002, modified by Xu, Tang & Zhang 2006), integrated by PETSc TS.\n"
+  "\n"
+  "Physics: the Euler equations of ideal gases, p = (gamma-1) rho e, one gamma per particle. Every\n"
+  "interacting particle pair gets a Riemann solution (p*, u*) at its contact point; no artificial\n"
+  "viscosity. Free surfaces (a vacuum contact partner), rigid walls, transmissive and periodic ends.\n"
+  "\n"
+  "Scenes:  -scene NAME (= -options_file options/NAME.opts; -scene_list lists them), keys -scene_*\n"
+  "         in docs/scenes.md; -scene_refine K multiplies the particle counts.\n"
+  "Schemes: -sph_scheme consistent (default: a conservative Lagrangian Godunov form, correct strong\n"
+  "         shocks) | paper (CSPM everywhere, the seed paper) | contact (the original algorithm).\n"
+  "Solvers: -sph_riemann auto (acoustic for weak pairs, sigma < -sph_riemann_switch, Dukowicz's\n"
+  "         non-iterative two-shock solver elsewhere) | acoustic | dukowicz | exact (Toro).\n"
+  "Time:    PETSc TS, default -ts_type rk -ts_rk_type 2a (Heun = SSP-RK2) with the sphcfl adaptor:\n"
+  "         dt <= C min D_i/(c_i + max|v_i - v_j|), C = -sph_cfl (default 0.3). Recommended: rk 2a or\n"
+  "         3bs, or -ts_type ssp -ts_ssp_type rks3; -ts_adapt_type none -ts_dt DT for a fixed step.\n"
+  "Output:  -final_csv FILE (x,rho,u,p,e and the exact solution), one summary line at the end.\n"
+  "Example: csph -scene paper32 -final_csv paper32.csv\n\n";
+
+// csph driver: reads the scene and scheme, builds the particle state Vec, runs TSSolve, reports
+// errors against the exact solution and the conservation drift (docs/method.md, README.md).
+#include <petscts.h>
+#include <petsc/private/tsimpl.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <dirent.h>
+#include <string>
+#include <vector>
+#include "diagnostics/errors.hpp"
+#include "io/csv.hpp"
+#include "numerics/adapt_sphcfl.hpp"
+#include "numerics/stable_dt.hpp"
+#include "numerics/step_guard.hpp"
+#include "scene/reference.hpp"
+#include "scene/scene.hpp"
+#include "sph/sph.hpp"
+
+using namespace csph;
+
+// ----------------------------------------------------------------------------------------------
+// -scene NAME and -scene_list are read before PetscInitialize: the scene file is PetscInitialize's
+// options file, so the command line overrides it.
+static std::string OptionsDir() {
+  const char *env = std::getenv("CSPH_OPTIONS_DIR");
+  return env && *env ? env : CSPH_SOURCE_DIR "/options";
+}
+
+static std::vector<std::string> SceneNames() {
+  std::vector<std::string> names;
+  if (DIR *d = opendir(OptionsDir().c_str())) {
+    while (dirent *e = readdir(d)) {
+      std::string f = e->d_name;
+      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".opts") == 0) names.push_back(f.substr(0, f.size() - 5));
+    }
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Returns 0 to go on, 1 for an error, 2 for "done" (-scene_list).
+static int PreParse(int argc, char **argv, std::string *scene_file) {
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "-scene_list")) {
+      std::printf("csph scenes in %s:\n", OptionsDir().c_str());
+      for (const std::string &s : SceneNames()) std::printf("  %s\n", s.c_str());
+      return 2;
+    }
+    if (!std::strcmp(argv[k], "-scene")) {
+      if (k + 1 >= argc || argv[k + 1][0] == '-') {
+        std::fprintf(stderr, "csph error: -scene needs a scene name (-scene_list lists them)\n");
+        return 1;
+      }
+      *scene_file = OptionsDir() + "/" + argv[k + 1] + ".opts";
+      if (FILE *fp = std::fopen(scene_file->c_str(), "r")) std::fclose(fp);
+      else {
+        std::fprintf(stderr, "csph error: unknown scene '%s' (no file %s). Scenes:", argv[k + 1], scene_file->c_str());
+        for (const std::string &s : SceneNames()) std::fprintf(stderr, " %s", s.c_str());
+        std::fprintf(stderr, "\n");
+        return 1;
+      }
+    }
+  }
+  return 0;
+}
+
+// ----------------------------------------------------------------------------------------------
+struct RunCtx {
+  SPHContext sph;
+  Vec last_good = nullptr;   // the last accepted state, kept so a failed run loses nothing
+  PetscReal last_good_t = 0;
+  char failure[512] = "";    // what went wrong, where and when
+  Scene scene;
+};
+
+// Post-step: a state that left the physical states stops the run (integrators that cannot
+// reject a step get here with it); otherwise it becomes the last good state.
+static PetscErrorCode PostStep(TS ts) {
+  RunCtx *run;
+  Vec U;
+  PetscReal t;
+  PetscBool ok;
+  char msg[400];
+  PetscFunctionBeginUser;
+  PetscCall(TSGetApplicationContext(ts, &run));
+  PetscCall(TSGetSolution(ts, &U));
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(SPHDiagnose(&run->sph, U, msg, sizeof(msg), &ok));
+  if (!ok) {
+    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "%s at t = %.10g", msg, (double)t));
+    PetscCall(TSSetConvergedReason(ts, TS_DIVERGED_STEP_REJECTED));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(VecCopy(U, run->last_good));
+  run->last_good_t = t;
+  PetscFunctionReturn(0);
+}
+
+// A stage with an unphysical state is rejected before the RHS sees it (TSSetFunctionDomainError).
+static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) {
+  RunCtx *run;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetApplicationContext(ts, &run));
+  PetscCall(SPHDiagnose(&run->sph, Y, nullptr, 0, accept));
+  PetscFunctionReturn(0);
+}
+
+// Wall pressures as a quadrature integrand, so that the wall impulse is integrated with the same
+// Runge-Kutta weights as the momentum (exact momentum balance with walls).
+static PetscErrorCode WallPressureIntegrand(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
+  SPHContext *sph = static_cast<SPHContext *>(ctx);
+  PetscFunctionBeginUser;
+  Vec work;
+  PetscCall(VecDuplicate(U, &work));
+  PetscCall(SPHRHSFunction(ts, t, U, work, sph)); // wall_p_star is a by-product of the RHS
+  --sph->rhs_evals;
+  PetscCall(VecDestroy(&work));
+  PetscScalar *f;
+  PetscCall(VecGetArray(F, &f));
+  f[0] = sph->bc_left == BC_WALL ? sph->wall_p_star[0] : 0;
+  f[1] = sph->bc_right == BC_WALL ? sph->wall_p_star[1] : 0;
+  PetscCall(VecRestoreArray(F, &f));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode WriteProfiles(MPI_Comm comm, const std::string &path, const RunCtx &run, Vec U, const Reference *ref) {
+  Profiles prof;
+  PetscFunctionBeginUser;
+  PetscCall(SPHProfiles(&run.sph, U, run.scene, ref, &prof));
+  CsvTable t;
+  t.names = {"x", "rho", "u", "p", "e", "m", "rho_exact", "u_exact", "p_exact", "e_exact"};
+  t.cols = {prof.x, prof.rho, prof.u, prof.p, prof.e, prof.m, prof.rho_exact, prof.u_exact, prof.p_exact, prof.e_exact};
+  PetscCall(CsvWriteAtomic(comm, path, t));
+  PetscFunctionReturn(0);
+}
+
+static std::string Field(bool valid, PetscReal v) {
+  char buf[64];
+  if (!valid) return "na";
+  std::snprintf(buf, sizeof(buf), "%.6e", (double)v);
+  return buf;
+}
+
+static PetscErrorCode Run(RunCtx &run) {
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  PetscMPIInt size;
+  char csv_path[PETSC_MAX_PATH_LEN] = "";
+  PetscBool has_csv, set;
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
+  PetscCall(CsphTSAdaptRegisterSPHCFL());
+
+  // scene, scheme, run options
+  PetscCall(SceneSetFromOptions(comm, &run.scene));
+  Scheme scheme;
+  PetscCall(SchemeSetFromOptions(comm, &scheme));
+  PetscOptionsBegin(comm, nullptr, "csph run options", "");
+  PetscCall(PetscOptionsString("-final_csv", "Write the final state (x,rho,u,p,e,m and exact columns) to this CSV file", "", csv_path, csv_path,
+                               sizeof(csv_path), &has_csv));
+  PetscOptionsEnd();
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_max_time", &set));
+  PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -ts_max_time (the final time)");
+  if (has_csv) PetscCheck(CsvPathWritable(csv_path), comm, PETSC_ERR_FILE_OPEN, "Cannot write the output file %s (checked before the run)", csv_path);
+
+  // particles and the evolved state
+  ParticleSet ps;
+  PetscCall(SceneCreateParticles(run.scene, &ps));
+  SPHContext &sph = run.sph;
+  PetscCall(SPHSetUp(run.scene, ps, scheme, &sph));
+  Vec U;
+  PetscCall(VecCreateMPI(comm, NFIELDS * sph.n, PETSC_DETERMINE, &U));
+  PetscCall(VecSetBlockSize(U, NFIELDS));
+  PetscCall(PetscObjectSetName((PetscObject)U, "state"));
+  PetscCall(SPHStateFromParticles(&sph, ps, U));
+  PetscCall(VecDuplicate(U, &run.last_good));
+  PetscCall(VecCopy(U, run.last_good));
+
+  // time integrator: defaults first, then the command line (TSSetFromOptions), ex9 style
+  TS ts;
+  PetscCall(TSCreate(comm, &ts));
+  PetscCall(TSSetApplicationContext(ts, &run));
+  PetscCall(TSSetProblemType(ts, TS_NONLINEAR));
+  PetscCall(TSSetType(ts, TSRK));
+  PetscCall(TSRKSetType(ts, TSRK2A));
+  PetscCall(TSSetRHSFunction(ts, nullptr, SPHRHSFunction, &sph));
+  PetscCall(TSSetSolution(ts, U));
+  PetscCall(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
+  PetscCall(TSSetMaxSteps(ts, PETSC_MAX_INT));
+  PetscCall(CsphTSSetStableDt(ts, SPHStableDt, &sph));
+  PetscCall(CsphTSSetStateCheck(ts, SPHCheckState, &sph));
+  PetscCall(TSSetFunctionDomainError(ts, DomainCheck));
+  PetscReal dt0;
+  PetscCall(CsphTSGetStableDt(ts, U, &dt0));
+  PetscCall(TSSetTimeStep(ts, dt0 < PETSC_MAX_REAL ? dt0 : 1e-3));
+  PetscCall(TSSetFromOptions(ts));
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_adapt_type", &set));
+  TSAdapt adapt;
+  PetscCall(TSGetAdapt(ts, &adapt));
+  if (!set) PetscCall(TSAdaptSetType(adapt, TSADAPTSPHCFL));
+  PetscCall(CsphTSInstallStepGuard(ts));
+  PetscCall(TSSetPostStep(ts, PostStep));
+  PetscReal t_final;
+  PetscCall(TSGetMaxTime(ts, &t_final));
+  PetscCheck(t_final > 0, comm, PETSC_ERR_USER_INPUT, "The final time -ts_max_time must be positive, got %g", (double)t_final);
+
+  // wall impulse by quadrature (TSRK integrates it with the step's own weights)
+  TSType ts_type;
+  PetscCall(TSGetType(ts, &ts_type));
+  const bool walls = sph.bc_left == BC_WALL || sph.bc_right == BC_WALL;
+  const bool impulse = walls && !std::strcmp(ts_type, TSRK);
+  Vec impulse_vec = nullptr;
+  if (impulse) {
+    TS quadts;
+    PetscCall(TSCreateQuadratureTS(ts, PETSC_TRUE, &quadts));
+    PetscCall(TSSetRHSFunction(quadts, nullptr, WallPressureIntegrand, &sph));
+    PetscCall(VecCreateSeq(PETSC_COMM_SELF, 2, &impulse_vec));
+    PetscCall(VecZeroEntries(impulse_vec));
+    PetscCall(TSSetSolution(quadts, impulse_vec));
+  }
+
+  // the configuration in one line
+  {
+    char desc[512];
+    TSAdaptType adapt_type;
+    PetscReal dt;
+    PetscCall(SchemeDescribe(&sph.scheme, desc, sizeof(desc)));
+    PetscCall(TSAdaptGetType(adapt, &adapt_type));
+    PetscCall(TSGetTimeStep(ts, &dt));
+    std::string method = ts_type;
+    if (!std::strcmp(ts_type, TSRK)) { TSRKType rk; PetscCall(TSRKGetType(ts, &rk)); method += std::string("/") + rk; }
+    if (!std::strcmp(ts_type, TSSSP)) { TSSSPType sp; PetscCall(TSSSPGetType(ts, &sp)); method += std::string("/") + sp; }
+    PetscCall(PetscPrintf(comm, "csph config: scene=%s n=%" PetscInt_FMT " %s ts=%s adapt=%s dt0=%g t_final=%g version=%s\n", run.scene.name.c_str(), sph.n,
+                          desc, method.c_str(), adapt_type, (double)dt, (double)t_final, CSPH_VERSION));
+  }
+
+  Totals tot0, tot1;
+  PetscCall(SPHTotals(&sph, U, &tot0));
+  const double wall_start = MPI_Wtime();
+  PetscCall(TSSolve(ts, U));
+  const double wall_s = MPI_Wtime() - wall_start;
+
+  TSConvergedReason reason;
+  PetscInt steps, rejected;
+  PetscReal t_end;
+  PetscCall(TSGetConvergedReason(ts, &reason));
+  PetscCall(TSGetStepNumber(ts, &steps));
+  PetscCall(TSGetStepRejections(ts, &rejected));
+  PetscCall(TSGetSolveTime(ts, &t_end));
+  if (reason < 0) { // stop cleanly: say what, where and when; keep the last good state
+    if (!run.failure[0]) {
+      char msg[400];
+      PetscBool ok;
+      PetscReal dt;
+      PetscCall(SPHDiagnose(&sph, U, msg, sizeof(msg), &ok));
+      PetscCall(TSGetTimeStep(ts, &dt));
+      PetscCall(PetscSNPrintf(run.failure, sizeof(run.failure), "%s (%s) at t = %.10g, dt = %g after %" PetscInt_FMT " rejected steps",
+                              ok ? "the integrator gave up" : msg, TSConvergedReasons[reason], (double)t_end, (double)dt, rejected));
+    }
+    std::string saved;
+    if (has_csv) {
+      saved = std::string(csv_path) + ".lastgood.csv";
+      PetscCall(WriteProfiles(comm, saved, run, run.last_good, nullptr));
+    }
+    PetscCall(PetscPrintf(comm, "csph error: the run failed: %s. Last good state: t = %.10g%s%s\n", run.failure, (double)run.last_good_t,
+                          saved.empty() ? "" : ", written to ", saved.c_str()));
+    PetscCall(TSDestroy(&ts));
+    PetscCall(VecDestroy(&U));
+    PetscCall(VecDestroy(&impulse_vec));
+    PetscCall(VecDestroy(&run.last_good));
+    SETERRQ(comm, PETSC_ERR_NOT_CONVERGED, "run failed");
+  }
+
+  // errors against the exact solution and conservation
+  Reference ref;
+  ref.setup(run.scene, t_end);
+  Profiles prof;
+  PetscCall(SPHProfiles(&sph, U, run.scene, &ref, &prof));
+  const L1Errors l1 = L1FromProfiles(prof, run.scene, &ref);
+  if (!l1.valid) PetscCall(PetscPrintf(comm, "csph note: no L1 errors: %s\n", l1.reason.c_str()));
+  PetscCall(SPHTotals(&sph, U, &tot1));
+  const PetscReal dmass = std::fabs(tot1.mass - tot0.mass) / tot0.mass;
+  const PetscReal dmomentum = std::fabs(tot1.momentum - tot0.momentum) / tot0.momentum_scale;
+  const PetscReal denergy = std::fabs(tot1.energy - tot0.energy) / std::fabs(tot0.energy);
+  std::string extra;
+  if (impulse) {
+    const PetscScalar *I;
+    PetscCall(VecGetArrayRead(impulse_vec, &I));
+    const PetscReal net = tot1.momentum - tot0.momentum - (I[0] - I[1]); // left wall pushes +x, right wall -x
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), " wall_impulse=%.6e dmomentum_walls=%.3e", (double)(I[0] - I[1]), (double)(std::fabs(net) / tot0.momentum_scale));
+    extra = buf;
+    PetscCall(VecRestoreArrayRead(impulse_vec, &I));
+  }
+  PetscCall(PetscPrintf(comm,
+                        "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "
+                        "l1_p=%s l1_e=%s dmass=%.3e dmomentum=%.3e denergy=%.3e t=%.10g solves_acoustic=%lld solves_dukowicz=%lld solves_exact=%lld%s\n",
+                        run.scene.name.c_str(), sph.n, steps, rejected, (long long)sph.rhs_evals, wall_s, Field(l1.valid, l1.rho).c_str(),
+                        Field(l1.valid, l1.u).c_str(), Field(l1.valid, l1.p).c_str(), Field(l1.valid, l1.e).c_str(), (double)dmass, (double)dmomentum,
+                        (double)denergy, (double)t_end, (long long)sph.solves.acoustic, (long long)sph.solves.dukowicz, (long long)sph.solves.exact,
+                        extra.c_str()));
+  if (has_csv) PetscCall(WriteProfiles(comm, csv_path, run, U, &ref));
+
+  PetscCall(TSDestroy(&ts));
+  PetscCall(VecDestroy(&U));
+  PetscCall(VecDestroy(&impulse_vec));
+  PetscCall(VecDestroy(&run.last_good));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv) {
+  std::string scene_file;
+  const int pre = PreParse(argc, argv, &scene_file);
+  if (pre) return pre == 2 ? 0 : 1;
+  PetscCall(PetscInitialize(&argc, &argv, scene_file.empty() ? nullptr : scene_file.c_str(), help));
+  PetscCall(PetscOptionsClearValue(nullptr, "-scene")); // consumed above
+  RunCtx *run = new RunCtx;
+  PetscErrorCode ierr = Run(*run);
+  delete run;
+  if (ierr) {
+    PetscCall(PetscFinalize());
+    return 1;
+  }
+  PetscCall(PetscFinalize());
+  return 0;
+}

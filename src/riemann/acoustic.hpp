@@ -1,0 +1,32 @@
+// Acoustic (weak-wave) contact solution of the pair problem, the paper's eqs. (1)-(2) (method.md §a).
+// Reference: Parshikov & Medin, J. Comput. Phys. 180 (2002); Toro (2009) §9.3 (linearised solver).
+#pragma once
+#include "riemann/riemann.hpp"
+
+namespace csph {
+
+// Caller guarantees Z_L + Z_R > 0 (the 'auto' solver sends cold pairs to Dukowicz). p* is not
+// clipped here: the acoustic strength sigma is computed from the unclipped value.
+inline PairStar acoustic_pair_unclipped(const PairState &L, const PairState &R) {
+  const double Z_L = L.rho * L.c, Z_R = R.rho * R.c;
+  const double inv = 1.0 / (Z_L + Z_R);
+  return {(Z_R * L.p + Z_L * R.p + Z_L * Z_R * (L.u - R.u)) * inv, // (2)
+          (Z_L * L.u + Z_R * R.u + L.p - R.p) * inv};              // (1)
+}
+
+// Acoustic solver with cavitation clip p* >= 0 (method.md §a [R]).
+inline PairStar acoustic_pair(const PairState &L, const PairState &R) {
+  PairStar s = acoustic_pair_unclipped(L, R);
+  if (s.p_star < 0.0) s.p_star = 0.0;
+  return s;
+}
+
+// Acoustic wave strength sigma = max_K |p*_ac - p_K| / (rho_K c_K^2) (method.md §j).
+inline double acoustic_strength(const PairState &L, const PairState &R, double p_star_ac) {
+  const double sL = (p_star_ac - L.p) / (L.rho * L.c * L.c);
+  const double sR = (p_star_ac - R.p) / (R.rho * R.c * R.c);
+  const double aL = sL < 0 ? -sL : sL, aR = sR < 0 ? -sR : sR;
+  return aL > aR ? aL : aR;
+}
+
+} // namespace csph

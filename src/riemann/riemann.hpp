@@ -1,0 +1,25 @@
+// Common signature of the pair Riemann solvers of the contact algorithm (method.md §0, §a, §d):
+// every solver maps the two particles' states, projected on the pair axis i->j, to (p*, u*).
+// References: Toro, Riemann Solvers and Numerical Methods for Fluid Dynamics (2009) ch. 4, 9;
+// Dukowicz, J. Comput. Phys. 61 (1985) 119; Parshikov & Medin, J. Comput. Phys. 180 (2002) 358.
+#pragma once
+
+namespace csph {
+
+// One side of a pair problem. L is the back particle i, R the front particle j along the axis
+// s_ij = sign(x_j - x_i); u is the velocity projected on that axis (u = s_ij v).
+struct PairState {
+  double rho;   // density (> 0)
+  double u;     // velocity along the pair axis
+  double p;     // pressure (>= 0; p = 0 is a legal cold state)
+  double c;     // sound speed sqrt(gamma p / rho) (0 for a cold state)
+  double gamma; // adiabatic index of the particle's material
+};
+
+// The contact (star) values of a pair: pressure and velocity along the pair axis.
+struct PairStar {
+  double p_star;
+  double u_star;
+};
+
+} // namespace csph

@@ -1,0 +1,84 @@
+// Exact reference solution of a scene: superposed exact Riemann problems (interfaces and ends,
+// method.md §i) or the linear right-running sound wave of -scene_acoustic.
+// References: Toro (2009) ch. 4; docs/scenes.md.
+#include "scene/reference.hpp"
+#include "physics/eos.hpp"
+#include <algorithm>
+#include <cmath>
+
+namespace csph {
+
+static GasState Gas(const Region &r, PetscReal u_sign = 1) { return {r.rho, u_sign * r.u, r.p, r.gamma}; }
+static const GasState kVacuum = {0, 0, 0, 1.4};
+
+void Reference::setup(const Scene &scene, PetscReal t) {
+  scene_ = &scene;
+  t_ = t;
+  interfaces_.clear();
+  overlaps_.clear();
+  if (scene.acoustic) return;
+  auto add = [&](PetscReal x0, const GasState &L, const GasState &R, const std::string &what) {
+    Interface f;
+    f.x0 = x0;
+    f.rp = exact_riemann_solve(L, R);
+    exact_riemann_fan(f.rp, &f.s_min, &f.s_max);
+    f.what = what;
+    interfaces_.push_back(f);
+  };
+  const std::vector<Region> &reg = scene.regions;
+  const Region &first = reg.front(), &last = reg.back();
+  switch (scene.bc_left) { // the end problem on the left of the first region
+  case BC_FREE: add(first.x0, kVacuum, Gas(first), "left free end"); break;
+  case BC_WALL: add(first.x0, Gas(first, -1), Gas(first), "left wall"); break;
+  case BC_PERIODIC: add(first.x0, Gas(last), Gas(first), "periodic interface"); break;
+  case BC_TRANSMISSIVE: break;
+  }
+  for (size_t k = 1; k < reg.size(); ++k) add(reg[k].x0, Gas(reg[k - 1]), Gas(reg[k]), "interface " + std::to_string(k));
+  switch (scene.bc_right) {
+  case BC_FREE: add(last.x1, Gas(last), kVacuum, "right free end"); break;
+  case BC_WALL: add(last.x1, Gas(last), Gas(last, -1), "right wall"); break;
+  case BC_PERIODIC: add(last.x1, Gas(last), Gas(first), "periodic interface"); break;
+  case BC_TRANSMISSIVE: break;
+  }
+  // fans of neighbouring problems must not have met by time t
+  for (size_t k = 1; k < interfaces_.size(); ++k) {
+    const Interface &a = interfaces_[k - 1], &b = interfaces_[k];
+    const PetscReal right_of_a = a.x0 + a.s_max * t, left_of_b = b.x0 + b.s_min * t;
+    if (right_of_a > left_of_b) overlaps_.push_back({left_of_b, right_of_a, a.what + " and " + b.what});
+  }
+}
+
+bool Reference::valid_on(PetscReal a, PetscReal b, std::string *reason) const {
+  for (const Overlap &o : overlaps_)
+    if (o.b >= a && o.a <= b) {
+      if (reason) *reason = "the wave fans of the " + o.what + " have met on [" + std::to_string(o.a) + ", " + std::to_string(o.b) + "]";
+      return false;
+    }
+  return true;
+}
+
+ReferenceState Reference::sample(PetscReal x) const {
+  const Scene &scene = *scene_;
+  if (scene.periodic()) { // wrap into [x_left, x_right)
+    const PetscReal L = scene.length();
+    x = scene.x_left() + std::fmod(std::fmod(x - scene.x_left(), L) + L, L);
+  }
+  if (scene.acoustic) {
+    const Region &r = scene.regions.front();
+    const PetscReal c = eos_sound_speed(r.gamma, r.rho, r.p);
+    const PetscReal delta = scene.acoustic_amplitude * std::sin(2 * PETSC_PI * (x - (r.u + c) * t_) / scene.acoustic_wavelength);
+    const PetscReal rho = r.rho * (1 + delta), p = r.p * (1 + r.gamma * delta);
+    return {rho, r.u + c * delta, p, eos_energy(r.gamma, rho, p), false};
+  }
+  // interfaces are ordered and their fans disjoint: left of a fan lies its left state, inside it the
+  // self-similar solution, right of the last fan the last right state
+  GasState g = interfaces_.empty() ? Gas(scene.regions.front()) : interfaces_.back().rp.R;
+  for (const Interface &f : interfaces_) {
+    if (x < f.x0 + f.s_min * t_) { g = f.rp.L; break; }
+    if (x <= f.x0 + f.s_max * t_) { g = t_ > 0 ? exact_riemann_sample(f.rp, (x - f.x0) / t_) : (x < f.x0 ? f.rp.L : f.rp.R); break; }
+  }
+  if (!(g.rho > 0)) return {0, 0, 0, 0, true};
+  return {g.rho, g.u, g.p, eos_energy(g.gamma, g.rho, g.p), false};
+}
+
+} // namespace csph

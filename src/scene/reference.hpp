@@ -1,0 +1,40 @@
+// The exact reference solution of a scene: the superposition of the Riemann problems at each
+// region interface and at each end (valid while their fans do not meet), or the linear sound wave.
+// References: Toro (2009) ch. 4 (exact solver, sampling); docs/scenes.md.
+#pragma once
+#include "riemann/exact.hpp"
+#include "scene/scene.hpp"
+#include <vector>
+
+namespace csph {
+
+struct ReferenceState {
+  PetscReal rho, u, p, e;
+  bool vacuum; // exact vacuum: u and e are undefined there
+};
+
+class Reference {
+public:
+  // Builds the interface problems of the scene and checks that their fans stay apart up to t.
+  void setup(const Scene &scene, PetscReal t);
+  // Exact state at position x (wrapped into the domain for periodic scenes) at the time of setup.
+  ReferenceState sample(PetscReal x) const;
+  // False when two fans have met before t somewhere in [a, b] (the superposition is not exact
+  // there); the reason names the two problems.
+  bool valid_on(PetscReal a, PetscReal b, std::string *reason) const;
+
+private:
+  struct Interface {
+    PetscReal x0;
+    ExactRiemann rp;
+    PetscReal s_min, s_max;
+    std::string what;
+  };
+  const Scene *scene_ = nullptr;
+  PetscReal t_ = 0;
+  std::vector<Interface> interfaces_;
+  struct Overlap { PetscReal a, b; std::string what; };
+  std::vector<Overlap> overlaps_;
+};
+
+} // namespace csph

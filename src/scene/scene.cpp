@@ -1,0 +1,137 @@
+// Scene options (-scene_name, -scene_regions, -scene_region<k>, -scene_bc_left/right, -scene_refine,
+// -scene_acoustic, -scene_jitter, -scene_l1_range) and the particles they create (docs/scenes.md).
+// References: Toro (2009) §4.3.3; Xu, Tang & Zhang (2006) §3.
+#include "scene/scene.hpp"
+#include "physics/eos.hpp"
+#include <cmath>
+#include <random>
+
+namespace csph {
+
+const char *const BCTypes[] = {"free", "wall", "transmissive", "periodic", "BCType", "BC_", nullptr};
+
+PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
+  char name[256] = "unnamed";
+  PetscInt nregions = 0;
+  PetscBool set;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "Scene (docs/scenes.md): regions of uniform gas between two boundaries", "");
+  PetscCall(PetscOptionsString("-scene_name", "Scene name (reported in the summary line)", "", name, name, sizeof(name), nullptr));
+  PetscCall(PetscOptionsInt("-scene_regions", "Number of regions N; each is -scene_region<k> x0,x1,n,rho,u,p,gamma", "", nregions, &nregions, &set));
+  PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -scene_regions (give -scene NAME or -options_file FILE; -scene_list lists the scenes)");
+  PetscCheck(nregions >= 1, comm, PETSC_ERR_USER_INPUT, "-scene_regions must be >= 1, got %" PetscInt_FMT, nregions);
+  PetscCall(PetscOptionsReal("-scene_refine", "Multiply every region's particle count by K (rounded, >= 1)", "", scene->refine, &scene->refine, nullptr));
+  PetscCheck(scene->refine > 0, comm, PETSC_ERR_USER_INPUT, "-scene_refine must be positive, got %g", (double)scene->refine);
+  scene->regions.clear();
+  for (PetscInt k = 0; k < nregions; ++k) {
+    char key[64], text[256];
+    PetscReal v[7];
+    PetscInt nv = 7;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "-scene_region%" PetscInt_FMT, k));
+    PetscCall(PetscSNPrintf(text, sizeof(text), "Region %" PetscInt_FMT ": x0,x1,n,rho,u,p,gamma", k));
+    PetscCall(PetscOptionsRealArray(key, text, "", v, &nv, &set));
+    PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key %s (x0,x1,n,rho,u,p,gamma) for region %" PetscInt_FMT " of %" PetscInt_FMT, key, k, nregions);
+    PetscCheck(nv == 7, comm, PETSC_ERR_USER_INPUT, "%s needs 7 values x0,x1,n,rho,u,p,gamma, got %" PetscInt_FMT, key, nv);
+    for (int q = 0; q < 7; ++q) PetscCheck(std::isfinite(v[q]), comm, PETSC_ERR_USER_INPUT, "%s: value %d is not a finite number", key, q + 1);
+    Region r;
+    r.x0 = v[0]; r.x1 = v[1]; r.rho = v[3]; r.u = v[4]; r.p = v[5]; r.gamma = v[6];
+    PetscCheck(v[2] >= 1 && v[2] == std::floor(v[2]), comm, PETSC_ERR_USER_INPUT, "%s: n must be a whole number >= 1, got %g", key, (double)v[2]);
+    r.n = (PetscInt)std::max(1.0, std::round(v[2] * scene->refine));
+    PetscCheck(r.x1 > r.x0, comm, PETSC_ERR_USER_INPUT, "%s: needs x1 > x0, got x0 = %g, x1 = %g", key, (double)r.x0, (double)r.x1);
+    PetscCheck(r.rho > 0, comm, PETSC_ERR_USER_INPUT, "%s: density must be positive, got rho = %g", key, (double)r.rho);
+    PetscCheck(r.p >= 0, comm, PETSC_ERR_USER_INPUT, "%s: pressure must be >= 0 (0 is a legal cold state), got p = %g", key, (double)r.p);
+    PetscCheck(r.gamma > 1, comm, PETSC_ERR_USER_INPUT, "%s: gamma must be > 1, got %g", key, (double)r.gamma);
+    if (k > 0) {
+      const Region &prev = scene->regions.back();
+      const PetscReal tol = 1e-12 * std::max(std::fabs(prev.x1), prev.x1 - prev.x0);
+      PetscCheck(r.x0 >= prev.x1 - tol, comm, PETSC_ERR_USER_INPUT, "%s overlaps region %" PetscInt_FMT " or is out of order: x0 = %g < %g", key, k - 1,
+                 (double)r.x0, (double)prev.x1);
+      PetscCheck(r.x0 <= prev.x1 + tol, comm, PETSC_ERR_USER_INPUT, "%s leaves a gap after region %" PetscInt_FMT ": x0 = %g > %g", key, k - 1,
+                 (double)r.x0, (double)prev.x1);
+      r.x0 = prev.x1; // exactly contiguous
+    }
+    scene->regions.push_back(r);
+  }
+  PetscEnum bc = (PetscEnum)scene->bc_left;
+  PetscCall(PetscOptionsEnum("-scene_bc_left", "Left boundary", "", BCTypes, bc, &bc, &set));
+  PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -scene_bc_left (free|wall|transmissive|periodic)");
+  scene->bc_left = (BCType)bc;
+  bc = (PetscEnum)scene->bc_right;
+  PetscCall(PetscOptionsEnum("-scene_bc_right", "Right boundary", "", BCTypes, bc, &bc, &set));
+  PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -scene_bc_right (free|wall|transmissive|periodic)");
+  scene->bc_right = (BCType)bc;
+  PetscCheck((scene->bc_left == BC_PERIODIC) == (scene->bc_right == BC_PERIODIC), comm, PETSC_ERR_USER_INPUT,
+             "Periodic boundaries must be set on both ends (-scene_bc_left and -scene_bc_right periodic), or on neither");
+  {
+    PetscReal v[2] = {0, 0};
+    PetscInt nv = 2;
+    PetscCall(PetscOptionsRealArray("-scene_acoustic", "A,L: right-running sound wave of relative amplitude A, wavelength L", "", v, &nv, &scene->acoustic));
+    if (scene->acoustic) {
+      PetscCheck(nv == 2 && v[1] > 0 && std::fabs(v[0]) < 1, comm, PETSC_ERR_USER_INPUT, "-scene_acoustic needs A,L with |A| < 1 and L > 0");
+      scene->acoustic_amplitude = v[0];
+      scene->acoustic_wavelength = v[1];
+    }
+    nv = 2;
+    PetscCall(PetscOptionsRealArray("-scene_jitter", "a,seed: move particles randomly by up to a times their spacing", "", v, &nv, &scene->jitter));
+    if (scene->jitter) {
+      PetscCheck(nv == 2 && v[0] >= 0 && v[0] < 0.5, comm, PETSC_ERR_USER_INPUT, "-scene_jitter needs a,seed with 0 <= a < 0.5 (particle order must be kept)");
+      scene->jitter_amplitude = v[0];
+      scene->jitter_seed = (PetscInt)v[1];
+    }
+    nv = 2;
+    PetscCall(PetscOptionsRealArray("-scene_l1_range", "a,b: L1 errors over the particles with a <= x <= b only", "", scene->l1_range, &nv, &scene->l1_range_set));
+    if (scene->l1_range_set) PetscCheck(nv == 2 && scene->l1_range[1] > scene->l1_range[0], comm, PETSC_ERR_USER_INPUT, "-scene_l1_range needs a,b with a < b");
+  }
+  PetscOptionsEnd();
+  scene->name = name;
+  if (scene->acoustic) {
+    const Region &r0 = scene->regions.front();
+    for (const Region &r : scene->regions)
+      PetscCheck(r.rho == r0.rho && r.u == r0.u && r.p == r0.p && r.gamma == r0.gamma, comm, PETSC_ERR_USER_INPUT,
+                 "-scene_acoustic needs a uniform state (all regions equal)");
+    PetscCheck(r0.p > 0, comm, PETSC_ERR_USER_INPUT, "-scene_acoustic needs p > 0 (a sound speed)");
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SceneCreateParticles(const Scene &scene, ParticleSet *ps) {
+  PetscFunctionBeginUser;
+  *ps = ParticleSet();
+  for (size_t k = 0; k < scene.regions.size(); ++k) {
+    const Region &r = scene.regions[k];
+    const PetscReal dx = (r.x1 - r.x0) / r.n;
+    for (PetscInt i = 0; i < r.n; ++i) {
+      const PetscReal x = r.x0 + (i + 0.5) * dx;
+      PetscReal rho = r.rho, u = r.u, p = r.p;
+      if (scene.acoustic) {
+        // cell mean of A sin(k x) over the particle's cell: the linear wave rho' = A rho,
+        // u' = A c, p' = A gamma p (right-running), docs/scenes.md
+        const PetscReal kw = 2 * PETSC_PI / scene.acoustic_wavelength;
+        const PetscReal delta = scene.acoustic_amplitude * std::sin(kw * x) * std::sin(0.5 * kw * dx) / (0.5 * kw * dx);
+        const PetscReal c = eos_sound_speed(r.gamma, r.rho, r.p);
+        rho = r.rho * (1 + delta);
+        u = r.u + c * delta;
+        p = r.p * (1 + r.gamma * delta);
+      }
+      ps->x.push_back(x);
+      ps->m.push_back(rho * dx);
+      ps->gamma.push_back(r.gamma);
+      ps->rho.push_back(rho);
+      ps->u.push_back(u);
+      ps->p.push_back(p);
+      ps->region.push_back((PetscInt)k);
+    }
+  }
+  if (scene.jitter) {
+    std::mt19937_64 rng((unsigned long long)scene.jitter_seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const size_t n = ps->x.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Region &r = scene.regions[ps->region[i]];
+      ps->x[i] += scene.jitter_amplitude * (r.x1 - r.x0) / r.n * unit(rng);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace csph

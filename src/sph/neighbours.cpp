@@ -1,0 +1,50 @@
+// Derived fields of the state (D, e, p, c) and the interacting pairs: nearest neighbours for the
+// consistent weights; every pair with r < D_i + D_j for kernel weights (method.md §e).
+// References: Xu, Tang & Zhang (2006) §3 (h_ij = (D_i + D_j)/2); docs/method.md.
+#include "physics/eos.hpp"
+#include "sph/sph.hpp"
+#include <algorithm>
+
+namespace csph {
+
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) {
+  const bool total = sph->scheme.energy == ENERGY_TOTAL;
+  for (PetscInt i = 0; i < sph->n; ++i) {
+    const PetscScalar *s = u + NFIELDS * i;
+    const PetscReal rho = s[SRHO];
+    const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
+    sph->D[i] = sph->m[i] / rho;
+    sph->e[i] = e;
+    // a cold state may carry round-off-negative e: no tension in a gas (the state check
+    // rejects a genuinely negative energy)
+    sph->p[i] = std::max(0.0, eos_pressure(sph->gamma[i], rho, e));
+    sph->c[i] = eos_sound_speed(sph->gamma[i], rho, sph->p[i]);
+  }
+}
+
+void SPHFindPairs(SPHContext *sph, const PetscScalar *u) {
+  const PetscInt n = sph->n;
+  const bool periodic = sph->periodic();
+  const PetscReal L = sph->length();
+  std::vector<Pair> &pairs = sph->pairs;
+  pairs.clear();
+  if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours only, by construction
+    for (PetscInt i = 0; i + 1 < n; ++i) pairs.push_back({i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true});
+    if (periodic && n > 1) pairs.push_back({n - 1, 0, u[SX] + L - u[NFIELDS * (n - 1) + SX], true});
+    return;
+  }
+  // kernel weights: scan to the right of i while r < D_i + D_max; keep r < D_i + D_j = 2 h_ij
+  const PetscReal D_max = *std::max_element(sph->D.begin(), sph->D.end());
+  for (PetscInt i = 0; i < n; ++i) {
+    const PetscReal x_i = u[NFIELDS * i + SX], reach = sph->D[i] + D_max;
+    const PetscInt k_end = periodic ? i + n : n; // images of the first particles lie beyond x_right
+    for (PetscInt k = i + 1; k < k_end; ++k) {
+      const PetscInt j = k < n ? k : k - n;
+      const PetscReal r = u[NFIELDS * j + SX] + (k < n ? 0.0 : L) - x_i;
+      if (r >= reach) break;
+      if (r < sph->D[i] + sph->D[j]) pairs.push_back({i, j, r, k == i + 1});
+    }
+  }
+}
+
+} // namespace csph

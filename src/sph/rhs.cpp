@@ -1,0 +1,204 @@
+// RHS of the contact SPH (method.md §h): one Riemann solution per interacting pair, accumulated
+// into density, velocity and energy rates, with or without CSPM normalisation (paper eqs. 4-6, 10-12).
+// References: Parshikov & Medin, JCP 180 (2002); Xu, Tang & Zhang (2006); Chen et al. (1999); docs/method.md.
+#include "physics/kernel.hpp"
+#include "riemann/acoustic.hpp"
+#include "riemann/dukowicz.hpp"
+#include "riemann/exact.hpp"
+#include "sph/sph.hpp"
+#include <algorithm>
+
+namespace csph {
+
+// ---------------------------------------------------------------------------------------------
+// Pair solvers behind one signature; the choice is a template parameter of the pair loop, so it
+// is resolved once per evaluation, not per pair.
+template <RiemannType T> inline PairStar SolvePair(const PairState &L, const PairState &R, PetscReal sigma_switch, SolveCounts &n);
+
+template <> inline PairStar SolvePair<RIEMANN_DUKOWICZ>(const PairState &L, const PairState &R, PetscReal, SolveCounts &n) {
+  ++n.dukowicz;
+  return dukowicz_pair(L, R);
+}
+template <> inline PairStar SolvePair<RIEMANN_ACOUSTIC>(const PairState &L, const PairState &R, PetscReal sw, SolveCounts &n) {
+  if (L.c > 0 && R.c > 0) {
+    ++n.acoustic;
+    return acoustic_pair(L, R);
+  }
+  return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n); // a cold side: Z_i + Z_j may vanish (method.md §a)
+}
+template <> inline PairStar SolvePair<RIEMANN_EXACT>(const PairState &L, const PairState &R, PetscReal, SolveCounts &n) {
+  ++n.exact;
+  return exact_pair(L, R);
+}
+// auto: acoustic where sigma = max_K |p*_ac - p_K|/(rho_K c_K^2) < switch, Dukowicz elsewhere;
+// a cold side counts as a strong pair (method.md §j).
+template <> inline PairStar SolvePair<RIEMANN_AUTO>(const PairState &L, const PairState &R, PetscReal sw, SolveCounts &n) {
+  if (L.c > 0 && R.c > 0) {
+    PairStar s = acoustic_pair_unclipped(L, R);
+    if (acoustic_strength(L, R, s.p_star) < sw) {
+      ++n.acoustic;
+      if (s.p_star < 0) s.p_star = 0;
+      return s;
+    }
+  }
+  return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pair loop, method.md §h steps 1-2. Pairs have x_j > x_i (s_ij = +1), so W_x,ij = W' and
+// W_x,ji = -W'. Accumulated per particle, with V_j = D_j:
+//   B = sum V_j (x_j - x_i) W_x, S = sum V_j W_x, Rrho = sum V_j (v* - v_i) W_x,
+//   P = sum V_j p* W_x, Re = sum V_j p* (v* - v_i) W_x, RE = sum V_j p* v* W_x.
+template <RiemannType T, bool Consistent> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
+  const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
+  PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
+  const PetscReal sw = sph->scheme.riemann_switch;
+  SolveCounts counts;
+  for (const Pair &pr : sph->pairs) {
+    const PetscInt i = pr.i, j = pr.j;
+    const PetscReal v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
+    const PairState L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
+    const PairState R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
+    const PairStar star = SolvePair<T>(L, R, sw, counts);
+    const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
+    // W'(r_ij, h_ij), or the consistent weight -1/(2 D_i D_j) that makes 2 V_i V_j |W'| = 1 (§k)
+    const PetscReal dW = Consistent ? -0.5 / (D[i] * D[j]) : kernel_dw(pr.r, 0.5 * (D[i] + D[j]));
+    const PetscReal w_i = D[j] * dW, w_j = -D[i] * dW; // V_j W_x,ij and V_i W_x,ji
+    B[i] += w_i * pr.r;
+    B[j] -= w_j * pr.r;
+    S[i] += w_i;
+    S[j] += w_j;
+    Rrho[i] += w_i * (v_star - v_i);
+    Rrho[j] += w_j * (v_star - v_j);
+    P[i] += w_i * p_star;
+    P[j] += w_j * p_star;
+    Re[i] += w_i * p_star * (v_star - v_i);
+    Re[j] += w_j * p_star * (v_star - v_j);
+    RE[i] += w_i * p_star * v_star;
+    RE[j] += w_j * p_star * v_star;
+    if (pr.nearest) {
+      sph->vstar_right[i] = v_star;
+      sph->vstar_left[j] = v_star;
+    }
+  }
+  sph->solves.acoustic += counts.acoustic;
+  sph->solves.dukowicz += counts.dukowicz;
+  sph->solves.exact += counts.exact;
+}
+
+static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const PairState &R, SolveCounts &n) {
+  const PetscReal sw = sph->scheme.riemann_switch;
+  switch (sph->scheme.riemann) {
+  case RIEMANN_ACOUSTIC: return SolvePair<RIEMANN_ACOUSTIC>(L, R, sw, n);
+  case RIEMANN_DUKOWICZ: return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n);
+  case RIEMANN_EXACT: return SolvePair<RIEMANN_EXACT>(L, R, sw, n);
+  default: return SolvePair<RIEMANN_AUTO>(L, R, sw, n);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The virtual partner g of an end particle b (method.md §c): at x_g = x_b + s D_b (s = -1 on the
+// left, +1 on the right), V_g = h_bg = r_bg = D_b, so W' = -1/(2 D_b^2) for either weight.
+//   free:         p* = 0, U* = escape velocity along b->g (Dukowicz curve or exact)
+//   wall:         the mirror state; u* = 0 exactly (the wall is at rest), p* from the pair solver
+//   transmissive: the end particle's own state, p* = p_b, v* = v_b
+static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
+  const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
+  if (bc == BC_PERIODIC || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE)) return;
+  const PetscInt b = side == 0 ? 0 : sph->n - 1;
+  const PetscReal s = side == 0 ? -1.0 : 1.0;
+  const PetscReal v_b = u[NFIELDS * b + SU];
+  const PairState Sb = {u[NFIELDS * b + SRHO], s * v_b, sph->p[b], sph->c[b], sph->gamma[b]};
+  PetscReal p_star, v_star;
+  if (bc == BC_FREE) {
+    p_star = 0;
+    v_star = s * (sph->scheme.escape == ESCAPE_EXACT ? exact_escape_velocity(Sb) : dukowicz_escape_velocity(Sb));
+  } else if (bc == BC_WALL) {
+    PairState mirror = Sb;
+    mirror.u = -Sb.u;
+    p_star = SolveWallPair(sph, Sb, mirror, sph->solves).p_star;
+    v_star = 0;
+    sph->wall_p_star[side] = p_star;
+  } else {
+    p_star = sph->p[b];
+    v_star = v_b;
+  }
+  const PetscReal D_b = sph->D[b];
+  const PetscReal w = D_b * s * (-0.5 / (D_b * D_b)); // V_g W_x,bg
+  sph->B[b] += w * s * D_b;
+  sph->S[b] += w;
+  sph->Rrho[b] += w * (v_star - v_b);
+  sph->P[b] += w * p_star;
+  sph->Re[b] += w * p_star * (v_star - v_b);
+  sph->RE[b] += w * p_star * v_star;
+  (side == 0 ? sph->vstar_left : sph->vstar_right)[b] = v_star;
+}
+
+// ---------------------------------------------------------------------------------------------
+PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
+  SPHContext *sph = static_cast<SPHContext *>(ctx);
+  const PetscScalar *u;
+  PetscScalar *f;
+  const PetscInt n = sph->n;
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(sph->ev_rhs, 0, 0, 0, 0));
+  ++sph->rhs_evals;
+  PetscCall(VecGetArrayRead(U, &u));
+  PetscCall(VecGetArray(F, &f));
+
+  PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
+  SPHComputeDerived(sph, u);
+  SPHFindPairs(sph, u);
+  for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin(), acc->end(), 0.0);
+  for (PetscInt i = 0; i < n; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
+  PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
+
+  PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
+  const bool consistent = sph->scheme.weights == WEIGHTS_CONSISTENT;
+  switch (sph->scheme.riemann) {
+  case RIEMANN_ACOUSTIC: consistent ? PairLoop<RIEMANN_ACOUSTIC, true>(sph, u) : PairLoop<RIEMANN_ACOUSTIC, false>(sph, u); break;
+  case RIEMANN_DUKOWICZ: consistent ? PairLoop<RIEMANN_DUKOWICZ, true>(sph, u) : PairLoop<RIEMANN_DUKOWICZ, false>(sph, u); break;
+  case RIEMANN_EXACT: consistent ? PairLoop<RIEMANN_EXACT, true>(sph, u) : PairLoop<RIEMANN_EXACT, false>(sph, u); break;
+  case RIEMANN_AUTO: consistent ? PairLoop<RIEMANN_AUTO, true>(sph, u) : PairLoop<RIEMANN_AUTO, false>(sph, u); break;
+  }
+  BoundaryPartner(sph, u, 0);
+  BoundaryPartner(sph, u, 1);
+  PetscCall(PetscLogEventEnd(sph->ev_pairs, 0, 0, 0, 0));
+
+  // method.md §h step 3: CSPM (10)-(12) divides by B_i; the contact form (4)-(6) has B_i = -1
+  PetscCall(PetscLogEventBegin(sph->ev_cspm, 0, 0, 0, 0));
+  const CspmMode cspm = sph->scheme.cspm;
+  const bool has_ends = !sph->periodic(), total = sph->scheme.energy == ENERGY_TOTAL;
+  const bool contact_motion = sph->scheme.motion == MOTION_CONTACT;
+  for (PetscInt i = 0; i < n; ++i) {
+    const PetscScalar *s = u + NFIELDS * i;
+    PetscScalar *fi = f + NFIELDS * i;
+    const PetscReal rho = s[SRHO], v = s[SU];
+    const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
+    PetscReal drho, dv, de, dE;
+    if (normalise) {
+      const PetscReal inv_B = 1.0 / sph->B[i];
+      drho = -2.0 * rho * sph->Rrho[i] * inv_B;                 // (10)
+      dv = -2.0 / rho * (sph->P[i] - sph->p[i] * sph->S[i]) * inv_B; // (11): sum V_j (p* - p_i) W_x
+      de = -2.0 / rho * sph->Re[i] * inv_B;                     // (12)
+      dE = de + v * dv;
+    } else {
+      drho = 2.0 * rho * sph->Rrho[i]; // (4)
+      dv = 2.0 / rho * sph->P[i];      // (5)
+      de = 2.0 / rho * sph->Re[i];     // (6)
+      dE = 2.0 / rho * sph->RE[i];     // (5)+(6): pairwise antisymmetric, conserves sum m E exactly
+    }
+    fi[SX] = contact_motion ? 0.5 * (sph->vstar_left[i] + sph->vstar_right[i]) : v; // §k fix A
+    fi[SU] = dv;
+    fi[SRHO] = drho;
+    fi[SW] = total ? dE : de;
+  }
+  PetscCall(PetscLogEventEnd(sph->ev_cspm, 0, 0, 0, 0));
+
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(PetscLogEventEnd(sph->ev_rhs, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+} // namespace csph

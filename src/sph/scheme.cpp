@@ -1,0 +1,78 @@
+// Scheme options and presets (-sph_scheme paper|contact|consistent, method.md §k): the paper's
+// modified contact algorithm, the original contact algorithm, and the consistent Lagrangian variant.
+// References: Xu, Tang & Zhang (2006) §2; Parshikov & Medin (2002); docs/method.md.
+#include "sph/scheme.hpp"
+#include <cstdio>
+
+namespace csph {
+
+const char *const CspmModes[] = {"off", "boundary", "all", "CspmMode", "CSPM_", nullptr};
+const char *const MotionModes[] = {"particle", "contact", "MotionMode", "MOTION_", nullptr};
+const char *const WeightsModes[] = {"kernel", "consistent", "WeightsMode", "WEIGHTS_", nullptr};
+const char *const EnergyModes[] = {"internal", "total", "EnergyMode", "ENERGY_", nullptr};
+const char *const FreeSurfaceModes[] = {"partner", "none", "FreeSurfaceMode", "FREE_SURFACE_", nullptr};
+const char *const EscapeModes[] = {"dukowicz", "exact", "EscapeMode", "ESCAPE_", nullptr};
+const char *const RiemannTypes[] = {"acoustic", "dukowicz", "exact", "auto", "RiemannType", "RIEMANN_", nullptr};
+const char *const SchemePresets[] = {"paper", "contact", "consistent", "SchemePreset", "SCHEME_", nullptr};
+
+static void ApplyPreset(SchemePreset preset, Scheme *s) {
+  s->preset = preset;
+  switch (preset) {
+  case SCHEME_PAPER: // the seed's modified contact algorithm: CSPM everywhere + vacuum partner
+    s->cspm = CSPM_ALL; s->motion = MOTION_PARTICLE; s->weights = WEIGHTS_KERNEL;
+    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_INTERNAL;
+    break;
+  case SCHEME_CONTACT: // Parshikov's original contact algorithm
+    s->cspm = CSPM_OFF; s->motion = MOTION_PARTICLE; s->weights = WEIGHTS_KERNEL;
+    s->free_surface = FREE_SURFACE_NONE; s->energy = ENERGY_INTERNAL;
+    break;
+  case SCHEME_CONSISTENT: // method.md §k fix A + B: a Lagrangian Godunov scheme, conservative
+    s->cspm = CSPM_OFF; s->motion = MOTION_CONTACT; s->weights = WEIGHTS_CONSISTENT;
+    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_TOTAL;
+    break;
+  }
+}
+
+PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
+  PetscEnum preset = (PetscEnum)s->preset;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "Contact SPH scheme (method.md, docs/method.md)", "");
+  PetscCall(PetscOptionsEnum("-sph_scheme", "Preset: paper (CSPM all, particle motion, kernel weights, partner, internal e), "
+                             "contact (original contact algorithm), consistent (default: contact motion, consistent weights, total E)",
+                             "", SchemePresets, preset, &preset, nullptr));
+  ApplyPreset((SchemePreset)preset, s);
+  PetscCall(PetscOptionsEnum("-sph_cspm", "CSPM normalisation (paper eqs. 10-12)", "", CspmModes, (PetscEnum)s->cspm, (PetscEnum *)&s->cspm, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_motion", "dx/dt = v_i (particle) or the mean of the two contact velocities (contact)", "", MotionModes,
+                             (PetscEnum)s->motion, (PetscEnum *)&s->motion, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_weights", "Pair weight: cubic-spline W'(r_ij,h_ij) (kernel) or -1/(2 D_i D_j) for nearest neighbours (consistent)",
+                             "", WeightsModes, (PetscEnum)s->weights, (PetscEnum *)&s->weights, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_energy", "Evolved energy: specific internal e, or total e + u^2/2 (conserved exactly by RK)", "", EnergyModes,
+                             (PetscEnum)s->energy, (PetscEnum *)&s->energy, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_free_surface", "Free ends: vacuum contact partner (method.md §c) or nothing", "", FreeSurfaceModes,
+                             (PetscEnum)s->free_surface, (PetscEnum *)&s->free_surface, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_escape", "Escape velocity of the vacuum partner: Dukowicz curve or exact 2c/(gamma-1)", "", EscapeModes,
+                             (PetscEnum)s->escape, (PetscEnum *)&s->escape, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_riemann", "Pair Riemann solver: acoustic (eqs 1-2), dukowicz (eqs 13-14), exact (Toro), auto", "",
+                             RiemannTypes, (PetscEnum)s->riemann, (PetscEnum *)&s->riemann, nullptr));
+  PetscCall(PetscOptionsReal("-sph_riemann_switch", "auto: acoustic where the pair strength sigma is below this, Dukowicz elsewhere", "",
+                             s->riemann_switch, &s->riemann_switch, nullptr));
+  PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/(c_i + max_j |v_i - v_j|)", "", s->cfl, &s->cfl, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
+             "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
+             "their consistency again and gives wrong strong shocks (docs/method.md, method.md §k); use -sph_cspm off or boundary");
+  PetscCheck(s->cfl > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl must be positive, got %g", (double)s->cfl);
+  PetscCheck(s->riemann_switch >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_riemann_switch must be >= 0, got %g", (double)s->riemann_switch);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SchemeDescribe(const Scheme *s, char *buf, size_t len) {
+  PetscFunctionBeginUser;
+  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g cfl=%g",
+                SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy],
+                FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], RiemannTypes[s->riemann], (double)s->riemann_switch,
+                (double)s->cfl);
+  PetscFunctionReturn(0);
+}
+
+} // namespace csph

@@ -1,0 +1,46 @@
+// The scheme options of the contact SPH (method.md §b, §c, §k): CSPM mode, particle motion, pair
+// weights, energy variable, free surface, pair Riemann solver, CFL; and the named presets.
+// References: Xu, Tang & Zhang (2006); Parshikov & Medin (2002); Chen, Beraun & Carney (1999).
+#pragma once
+#include <petscsys.h>
+
+namespace csph {
+
+typedef enum { CSPM_OFF, CSPM_BOUNDARY, CSPM_ALL } CspmMode;
+typedef enum { MOTION_PARTICLE, MOTION_CONTACT } MotionMode;
+typedef enum { WEIGHTS_KERNEL, WEIGHTS_CONSISTENT } WeightsMode;
+typedef enum { ENERGY_INTERNAL, ENERGY_TOTAL } EnergyMode;
+typedef enum { FREE_SURFACE_PARTNER, FREE_SURFACE_NONE } FreeSurfaceMode;
+typedef enum { ESCAPE_DUKOWICZ, ESCAPE_EXACT } EscapeMode;
+typedef enum { RIEMANN_ACOUSTIC, RIEMANN_DUKOWICZ, RIEMANN_EXACT, RIEMANN_AUTO } RiemannType;
+typedef enum { SCHEME_PAPER, SCHEME_CONTACT, SCHEME_CONSISTENT } SchemePreset;
+
+extern const char *const CspmModes[];
+extern const char *const MotionModes[];
+extern const char *const WeightsModes[];
+extern const char *const EnergyModes[];
+extern const char *const FreeSurfaceModes[];
+extern const char *const EscapeModes[];
+extern const char *const RiemannTypes[];
+extern const char *const SchemePresets[];
+
+struct Scheme {
+  SchemePreset preset = SCHEME_CONSISTENT;
+  CspmMode cspm = CSPM_OFF;
+  MotionMode motion = MOTION_CONTACT;
+  WeightsMode weights = WEIGHTS_CONSISTENT;
+  EnergyMode energy = ENERGY_TOTAL;
+  FreeSurfaceMode free_surface = FREE_SURFACE_PARTNER;
+  EscapeMode escape = ESCAPE_DUKOWICZ;
+  RiemannType riemann = RIEMANN_AUTO;
+  PetscReal riemann_switch = 0.1; // sigma below which 'auto' uses the acoustic solver (method.md §j)
+  PetscReal cfl = 0.3;            // C, relative to the forward-Euler bound
+};
+
+// Reads -sph_scheme (preset) and then every individual -sph_ option, which overrides the preset.
+// Refuses combinations known to be wrong (consistent weights with CSPM all, method.md §k).
+PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *scheme);
+// One line "scheme=.. cspm=.. ..." for the start-of-run configuration line.
+PetscErrorCode SchemeDescribe(const Scheme *scheme, char *buf, size_t len);
+
+} // namespace csph

@@ -1,0 +1,82 @@
+// The contact-SPH system: fixed particle data (masses, gammas, boundaries), the layout of the
+// evolved state Vec, and the work space of the RHS (method.md §h). Everything derived from the
+// state (D, p, c, pairs, CSPM moments) is recomputed from the Vec at every evaluation.
+// References: Parshikov & Medin (2002); Xu, Tang & Zhang (2006); docs/method.md.
+#pragma once
+#include <petscts.h>
+#include <vector>
+#include "riemann/riemann.hpp"
+#include "scene/scene.hpp"
+#include "sph/scheme.hpp"
+
+namespace csph {
+
+// Evolved state per particle, block size 4: position, velocity, density, energy
+// (specific internal e, or total E = e + u^2/2 with -sph_energy total).
+enum { SX = 0, SU = 1, SRHO = 2, SW = 3, NFIELDS = 4 };
+
+// A pair (i, j) with x_j > x_i: j is the front (R) particle along s_ij = +1 (method.md §0).
+struct Pair {
+  PetscInt i, j;
+  PetscReal r;     // x_j - x_i (> 0), the image distance across a periodic end
+  bool nearest;    // nearest-neighbour contact (j = i + 1, or the periodic wrap pair)
+};
+
+// Per-pair-solver counts of one RHS evaluation, summed over the run.
+struct SolveCounts {
+  PetscInt64 acoustic = 0, dukowicz = 0, exact = 0;
+};
+
+struct SPHContext {
+  Scheme scheme;
+  PetscInt n = 0;
+  std::vector<PetscReal> m, gamma;
+  BCType bc_left = BC_FREE, bc_right = BC_FREE;
+  PetscReal x_left = 0, x_right = 0; // domain ends (walls, periodic length)
+
+  // derived per evaluation (work space, sized once)
+  std::vector<PetscReal> D, p, c, e;
+  std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
+  std::vector<PetscReal> vstar_left, vstar_right; // nearest contact velocities (contact motion)
+  std::vector<Pair> pairs;
+  PetscReal wall_p_star[2] = {0, 0}; // p* at the left/right wall partner in the last evaluation
+
+  // run statistics
+  PetscInt64 rhs_evals = 0;
+  SolveCounts solves;
+
+  PetscLogEvent ev_rhs = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
+
+  PetscReal length() const { return x_right - x_left; }
+  bool periodic() const { return bc_left == BC_PERIODIC; }
+};
+
+// Sets up masses, gammas and boundaries from the scene's particles, and registers log events.
+PetscErrorCode SPHSetUp(const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph);
+// Fills U from the particles (x, u, rho, e or E).
+PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &ps, Vec U);
+
+// The RHS of method.md §h: TSRHSFunction.
+PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);
+
+// Derived fields of one state: D = m/rho, e, p = (gamma-1) rho e, c (eos.hpp).
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u);
+// Interacting pairs of the state (needs D): nearest neighbours with consistent weights, every
+// pair within r < 2 h_ij = D_i + D_j with kernel weights (distance search, any density ratio).
+void SPHFindPairs(SPHContext *sph, const PetscScalar *u);
+
+// Largest stable forward-Euler step times C (CsphStableDtFn): dt <= C min_i D_i / s_i,
+// s_i = c_i + max over i's contacts of |v_i - v_j| (docs/method.md §time step).
+PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx);
+// Physical-state check (CsphStateCheckFn); SPHDiagnose says what is wrong and where.
+PetscErrorCode SPHCheckState(TS ts, PetscReal t, Vec U, PetscBool *ok, void *ctx);
+PetscErrorCode SPHDiagnose(const SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok);
+
+// Conserved totals: mass sum m, momentum sum m u, energy sum m (e + u^2/2); and the momentum scale
+// sum m (|u| + c).
+struct Totals {
+  PetscReal mass, momentum, energy, momentum_scale;
+};
+PetscErrorCode SPHTotals(const SPHContext *sph, Vec U, Totals *tot);
+
+} // namespace csph
