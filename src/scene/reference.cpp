@@ -40,6 +40,18 @@ void Reference::setup(const Scene &scene, PetscReal t) {
   case BC_PERIODIC: add(last.x1, Gas(last), Gas(first), "periodic interface"); break;
   case BC_TRANSMISSIVE: break;
   }
+  // a transmissive end is the end of the material: the first (last) fan must not have reached the
+  // particle that started at that end, which moves with its region's velocity
+  if (!interfaces_.empty() && scene.bc_left == BC_TRANSMISSIVE) {
+    const Interface &f = interfaces_.front();
+    const PetscReal x_end = first.x0 + first.u * t, edge = f.x0 + f.s_min * t;
+    if (edge < x_end) overlaps_.push_back({edge, x_end, f.what + " and the left end of the material (transmissive end)"});
+  }
+  if (!interfaces_.empty() && scene.bc_right == BC_TRANSMISSIVE) {
+    const Interface &f = interfaces_.back();
+    const PetscReal x_end = last.x1 + last.u * t, edge = f.x0 + f.s_max * t;
+    if (edge > x_end) overlaps_.push_back({x_end, edge, f.what + " and the right end of the material (transmissive end)"});
+  }
   // fans of neighbouring problems must not have met by time t
   for (size_t k = 1; k < interfaces_.size(); ++k) {
     const Interface &a = interfaces_[k - 1], &b = interfaces_[k];

@@ -2,47 +2,12 @@
 // into density, velocity and energy rates, with or without CSPM normalisation (paper eqs. 4-6, 10-12).
 // References: Parshikov & Medin, JCP 180 (2002); Xu, Tang & Zhang (2006); Chen et al. (1999); docs/method.md.
 #include "physics/kernel.hpp"
-#include "riemann/acoustic.hpp"
 #include "riemann/dukowicz.hpp"
-#include "riemann/exact.hpp"
+#include "riemann/solvers.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
 
 namespace csph {
-
-// ---------------------------------------------------------------------------------------------
-// Pair solvers behind one signature; the choice is a template parameter of the pair loop, so it
-// is resolved once per evaluation, not per pair.
-template <RiemannType T> inline PairStar SolvePair(const PairState &L, const PairState &R, PetscReal sigma_switch, SolveCounts &n);
-
-template <> inline PairStar SolvePair<RIEMANN_DUKOWICZ>(const PairState &L, const PairState &R, PetscReal, SolveCounts &n) {
-  ++n.dukowicz;
-  return dukowicz_pair(L, R);
-}
-template <> inline PairStar SolvePair<RIEMANN_ACOUSTIC>(const PairState &L, const PairState &R, PetscReal sw, SolveCounts &n) {
-  if (L.c > 0 && R.c > 0) {
-    ++n.acoustic;
-    return acoustic_pair(L, R);
-  }
-  return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n); // a cold side: Z_i + Z_j may vanish (method.md §a)
-}
-template <> inline PairStar SolvePair<RIEMANN_EXACT>(const PairState &L, const PairState &R, PetscReal, SolveCounts &n) {
-  ++n.exact;
-  return exact_pair(L, R);
-}
-// auto: acoustic where sigma = max_K |p*_ac - p_K|/(rho_K c_K^2) < switch, Dukowicz elsewhere;
-// a cold side counts as a strong pair (method.md §j).
-template <> inline PairStar SolvePair<RIEMANN_AUTO>(const PairState &L, const PairState &R, PetscReal sw, SolveCounts &n) {
-  if (L.c > 0 && R.c > 0) {
-    PairStar s = acoustic_pair_unclipped(L, R);
-    if (acoustic_strength(L, R, s.p_star) < sw) {
-      ++n.acoustic;
-      if (s.p_star < 0) s.p_star = 0;
-      return s;
-    }
-  }
-  return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Pair loop, method.md §h steps 1-2. Pairs have x_j > x_i (s_ij = +1), so W_x,ij = W' and

@@ -5,7 +5,7 @@
 #pragma once
 #include <petscts.h>
 #include <vector>
-#include "riemann/riemann.hpp"
+#include "riemann/solvers.hpp"
 #include "scene/scene.hpp"
 #include "sph/scheme.hpp"
 
@@ -22,10 +22,6 @@ struct Pair {
   bool nearest;    // nearest-neighbour contact (j = i + 1, or the periodic wrap pair)
 };
 
-// Per-pair-solver counts of one RHS evaluation, summed over the run.
-struct SolveCounts {
-  PetscInt64 acoustic = 0, dukowicz = 0, exact = 0;
-};
 
 struct SPHContext {
   Scheme scheme;

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Builds csph (installing what is missing) and runs the default scene, paper32, with its plot:
+# out/paper32.csv (final state with the exact solution) and out/paper32.png.
+# Usage: bash scripts/run.sh [SCENE] [extra csph options...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+scene=${1:-paper32}
+[ $# -gt 0 ] && shift
+mkdir -p out
+./build/csph -scene "$scene" -final_csv "out/$scene.csv" "$@"
+/usr/bin/python3 scripts/plot_profiles.py "out/$scene.csv" -o "out/$scene.png" --title "csph $scene"
+echo "csph: wrote out/$scene.csv and out/$scene.png"

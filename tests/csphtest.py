@@ -1,0 +1,71 @@
+"""Helpers for csph's scene tests: run build/csph, parse its summary line and final CSV, and
+check numbers with their bounds. Every check prints its numbers; the closing line is
+'N passed, N failed' and the exit code is the number of failures (read by CTest)."""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CSPH = os.environ.get("CSPH", os.path.join(ROOT, "build", "csph"))
+
+_passed = 0
+_failed = 0
+
+
+def run(args, csv_out=False, expect_fail=False):
+    """Runs csph with args; returns (summary dict, columns dict or None, completed process)."""
+    cols = None
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "final.csv")
+        cmd = [CSPH] + list(args) + (["-final_csv", path] if csv_out else [])
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0 and not expect_fail:
+            sys.stdout.write(proc.stdout + proc.stderr)
+            raise SystemExit("csph failed (exit %d): %s" % (proc.returncode, " ".join(cmd)))
+        if csv_out and os.path.exists(path):
+            with open(path) as f:
+                rows = list(csv.reader(f))
+            cols = {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(rows[0])}
+    return summary(proc.stdout), cols, proc
+
+
+def summary(text):
+    """key=value fields of the 'csph summary:' line (numbers as floats, 'na' as None)."""
+    for line in text.splitlines():
+        if line.startswith("csph summary:"):
+            out = {}
+            for field in line[len("csph summary:"):].split():
+                key, _, value = field.partition("=")
+                try:
+                    out[key] = float(value)
+                except ValueError:
+                    out[key] = None if value == "na" else value
+            return out
+    return {}
+
+
+def check(what, ok, detail=""):
+    global _passed, _failed
+    ok = bool(ok)
+    print("%s %s %s" % ("PASS" if ok else "FAIL", what, detail))
+    if ok:
+        _passed += 1
+    else:
+        _failed += 1
+    return ok
+
+
+def below(what, value, bound):
+    return check(what, value is not None and math.isfinite(value) and value < bound, "= %.6g (bound < %.6g)" % (value if value is not None else float("nan"), bound))
+
+
+def above(what, value, bound):
+    return check(what, value is not None and math.isfinite(value) and value > bound, "= %.6g (bound > %.6g)" % (value if value is not None else float("nan"), bound))
+
+
+def finish():
+    print("%d passed, %d failed" % (_passed, _failed))
+    sys.exit(1 if _failed else 0)

@@ -1,0 +1,33 @@
+# Every shipped scene is a test with its expected figures (default scheme, refine 1). Bounds are
+# the measured values (docs/scenes.md) plus a margin of about 5%; conservation bounds hold to
+# round-off where the scheme conserves (free and periodic ends, consistent scheme, total energy).
+set(CHECK_RUN /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run.py)
+set(CONSERVED --expect dmass<1e-13 --expect dmomentum<1e-12 --expect denergy<1e-12)
+
+function(csph_scene_test scene)
+  add_test(NAME scene.${scene} COMMAND ${CHECK_RUN} ${ARGN} -- -scene ${scene})
+  set_tests_properties(scene.${scene} PROPERTIES ENVIRONMENT "CSPH=$<TARGET_FILE:csph>")
+endfunction()
+
+#                scene          expected figures (measured: see docs/scenes.md)
+csph_scene_test(paper31       --expect l1_rho<0.0028 ${CONSERVED})
+csph_scene_test(paper31-mbar  --expect l1_rho<0.0068 --expect l1_p<0.025 ${CONSERVED})
+csph_scene_test(paper32       --expect l1_rho<0.0170 --expect l1_p<0.0020 ${CONSERVED})
+csph_scene_test(paper32-mbar  --expect l1_rho<0.0090 ${CONSERVED})
+csph_scene_test(paper33       --expect l1_rho<0.0036 ${CONSERVED})
+csph_scene_test(paper33-mbar  --expect l1_rho<0.0070 ${CONSERVED})
+csph_scene_test(toro1         --expect l1_rho<0.0068 --expect l1_u<0.0125 --expect dmass<1e-13)
+csph_scene_test(toro2         --expect l1_rho<0.0044 --expect dmomentum<1e-12)
+csph_scene_test(toro3         --expect l1_rho<0.0142 --expect dmass<1e-13)
+csph_scene_test(toro4         --expect l1_rho<0.0147 --expect dmass<1e-13)
+csph_scene_test(toro5         --expect l1_rho<0.045 --expect dmass<1e-13)
+csph_scene_test(noh           --expect l1_rho<0.029 ${CONSERVED})
+csph_scene_test(acoustic      --expect l1_rho<6.3e-6 ${CONSERVED})
+
+# Claims of docs/method.md, each a Python test script printing its numbers.
+foreach(script plateau free_surface convergence conservation bad_input)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
+    add_test(NAME claim.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
+    set_tests_properties(claim.${script} PROPERTIES ENVIRONMENT "CSPH=$<TARGET_FILE:csph>")
+  endif()
+endforeach()

@@ -1,0 +1,294 @@
+// Unit test of the TS type "arkode" (numerics/ts_arkode): accuracy, exact final time, agreement with
+// PETSc's TSRK 4, temporal order of RK4/SSPRK3, the stable-step bound, state-check failures, statistics.
+#include <cmath>
+#include <cstring>
+
+#include <petscts.h>
+
+#include "check.hpp"
+#include "numerics/stable_dt.hpp"
+#include "numerics/ts_arkode.hpp"
+
+namespace {
+
+enum class Ode { Decay, Nonlinear }; // y' = -y, y = e^-t;  y' = -2 t y^2, y = 1/(1+t^2)
+
+struct Problem {
+  Ode ode = Ode::Decay;
+  long rhs_evals = 0;
+  PetscReal stable_dt = PETSC_MAX_REAL; // returned by the attached stable-step function
+  PetscReal min_state = PETSC_MIN_REAL; // states with min(U) <= min_state are not admissible
+  PetscReal max_dt_taken = 0, min_dt_taken = PETSC_MAX_REAL, t_last = 0;
+};
+
+PetscReal Exact(Ode ode, PetscReal t) { return ode == Ode::Decay ? std::exp(-t) : 1 / (1 + t * t); }
+
+PetscErrorCode RHS(TS, PetscReal t, Vec U, Vec F, void *ctx) {
+  Problem *p = static_cast<Problem *>(ctx);
+  PetscFunctionBeginUser;
+  p->rhs_evals++;
+  if (p->ode == Ode::Decay) {
+    PetscCall(VecAXPBY(F, -1.0, 0.0, U));
+  } else {
+    PetscCall(VecPointwiseMult(F, U, U));
+    PetscCall(VecScale(F, -2 * t));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StableDt(TS, Vec, PetscReal *dt_max, void *ctx) {
+  *dt_max = static_cast<Problem *>(ctx)->stable_dt;
+  return 0;
+}
+
+PetscErrorCode CheckState(TS, PetscReal, Vec U, PetscBool *ok, void *ctx) {
+  PetscReal umin;
+  PetscFunctionBeginUser;
+  PetscCall(VecMin(U, nullptr, &umin));
+  *ok = umin > static_cast<Problem *>(ctx)->min_state ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+// Records the steps actually taken (time differences between monitor calls).
+PetscErrorCode StepMonitor(TS, PetscInt step, PetscReal t, Vec, void *ctx) {
+  Problem *p = static_cast<Problem *>(ctx);
+  if (step > 0) {
+    p->max_dt_taken = PetscMax(p->max_dt_taken, t - p->t_last);
+    p->min_dt_taken = PetscMin(p->min_dt_taken, t - p->t_last);
+  }
+  p->t_last = t;
+  return 0;
+}
+
+struct Run {
+  TS ts = nullptr;
+  Vec u = nullptr;
+  PetscReal y = 0, t = 0; // solution value and TSGetSolveTime
+  PetscInt steps = 0, rejections = 0;
+  TSConvergedReason reason = TS_CONVERGED_ITERATING;
+};
+
+// Solves y(0) = 1 on [0, -ts_max_time] with the options `options` (all given with `prefix`).
+PetscErrorCode Solve(const char *prefix, const char *options, Problem *p, Run *r, PetscBool keep = PETSC_FALSE) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsInsertString(nullptr, options));
+  PetscCall(TSCreate(PETSC_COMM_WORLD, &r->ts));
+  PetscCall(TSSetOptionsPrefix(r->ts, prefix));
+  PetscCall(TSSetRHSFunction(r->ts, nullptr, RHS, p));
+  PetscCall(CsphTSSetStableDt(r->ts, StableDt, p));
+  PetscCall(CsphTSSetStateCheck(r->ts, CheckState, p));
+  PetscCall(TSMonitorSet(r->ts, StepMonitor, p, nullptr));
+  PetscCall(TSSetTime(r->ts, 0.0));
+  PetscCall(TSSetExactFinalTime(r->ts, TS_EXACTFINALTIME_MATCHSTEP));
+  PetscCall(TSSetFromOptions(r->ts));
+  PetscCall(VecCreateMPI(PETSC_COMM_WORLD, PETSC_DECIDE, 1, &r->u));
+  PetscCall(VecSet(r->u, 1.0));
+  PetscCall(TSSolve(r->ts, r->u));
+  PetscCall(VecSum(r->u, &r->y));
+  PetscCall(TSGetSolveTime(r->ts, &r->t));
+  PetscCall(TSGetStepNumber(r->ts, &r->steps));
+  PetscCall(TSGetStepRejections(r->ts, &r->rejections));
+  PetscCall(TSGetConvergedReason(r->ts, &r->reason));
+  if (!keep) {
+    PetscCall(TSDestroy(&r->ts));
+    PetscCall(VecDestroy(&r->u));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ViewContains(TS ts, const char *what, PetscBool *found) {
+  char buf[4096] = "";
+  PetscViewer viewer;
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerStringOpen(PETSC_COMM_SELF, buf, sizeof(buf), &viewer));
+  PetscCall(TSView(ts, viewer));
+  PetscCall(PetscViewerDestroy(&viewer));
+  *found = std::strstr(buf, what) ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+// Error at t = 1 of `table` with fixed step dt on the nonlinear problem.
+PetscErrorCode FixedStepError(const char *table, PetscReal dt, PetscReal *err) {
+  char options[256];
+  Problem p;
+  Run r;
+  PetscFunctionBeginUser;
+  p.ode = Ode::Nonlinear;
+  PetscCall(PetscSNPrintf(options, sizeof(options), "-o_ts_type arkode -o_ts_arkode_erk_table %s -o_ts_dt %g -o_ts_max_time 1", table, (double)dt));
+  PetscCall(Solve("o_", options, &p, &r));
+  *err = PetscAbsReal(r.y - Exact(Ode::Nonlinear, 1.0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode RunTests() {
+  PetscFunctionBeginUser;
+  PetscCall(CsphTSRegisterARKode());
+  PetscCall(CsphTSRegisterARKode()); // idempotent
+
+  // (a) adaptive, default table, y' = -y to t = 1; (e) ARKODE's statistics of the same run
+  {
+    Problem p;
+    Run r;
+    PetscCall(Solve("a_", "-a_ts_type arkode -a_ts_rtol 1e-8 -a_ts_atol 1e-8 -a_ts_max_time 1", &p, &r, PETSC_TRUE));
+    csph_test::near("(a) adaptive BS23: |y(1) - exp(-1)|", PetscAbsReal(r.y - std::exp(-1.0)), 0, 1e-6);
+    csph_test::near("(a) final time hit exactly", r.t, 1.0, 1e-14);
+    csph_test::truth("(a) converged by time", r.reason == TS_CONVERGED_TIME);
+    PetscBool table, adaptive;
+    PetscCall(ViewContains(r.ts, "ARKODE_BOGACKI_SHAMPINE_4_2_3", &table));
+    PetscCall(ViewContains(r.ts, "mode: adaptive", &adaptive));
+    csph_test::truth("(a) TSView shows the default table and adaptive mode", table && adaptive);
+
+    long steps, nfe, netf, nother;
+    PetscCall(CsphTSARKodeGetStats(r.ts, &steps, &nfe, &netf, &nother));
+    std::printf("     stats: %ld steps, %ld RHS, %ld error-test failures, %ld other; TS: %d steps, %d rejections\n", steps, nfe,
+                netf, nother, (int)r.steps, (int)r.rejections);
+    csph_test::truth("(e) steps and RHS evaluations positive", steps > 0 && nfe > 0);
+    csph_test::near("(e) ARKODE steps == TSGetStepNumber", (double)steps, (double)r.steps, 0);
+    csph_test::near("(e) ARKODE RHS evaluations == application's RHS count", (double)nfe, (double)p.rhs_evals, 0);
+    csph_test::near("(e) BS23 (FSAL): RHS == 1 + 3 (steps + error-test failures)", (double)nfe, 1.0 + 3.0 * (steps + netf), 0);
+    csph_test::near("(e) TSGetStepRejections == ARKODE rejections", (double)r.rejections, (double)(netf + nother), 0);
+
+    // the same TS again from t = 0: ARKODE must restart from the new initial data
+    PetscReal y1 = r.y;
+    PetscInt steps1 = r.steps;
+    PetscCall(TSSetTime(r.ts, 0.0));
+    PetscCall(TSSetStepNumber(r.ts, 0));
+    PetscCall(TSSetTimeStep(r.ts, 0.1));
+    PetscCall(VecSet(r.u, 1.0));
+    PetscCall(TSSolve(r.ts, r.u));
+    PetscCall(VecSum(r.u, &r.y));
+    PetscCall(TSGetStepNumber(r.ts, &r.steps));
+    csph_test::near("(a) second TSSolve from t = 0 reproduces y(1)", r.y, y1, 1e-15);
+    csph_test::near("(a) second TSSolve takes the same number of steps", (double)r.steps, (double)steps1, 0);
+    PetscCall(TSDestroy(&r.ts));
+    PetscCall(VecDestroy(&r.u));
+  }
+
+  // (b) our RK4 in ARKODE vs PETSc's TSRK 4, fixed dt = 0.05
+  {
+    Problem pa, pp;
+    Run ra, rp;
+    PetscCall(Solve("b_", "-b_ts_type arkode -b_ts_arkode_erk_table RK4 -b_ts_adapt_type none -b_ts_dt 0.05 -b_ts_max_time 1", &pa, &ra, PETSC_TRUE));
+    PetscCall(Solve("p_", "-p_ts_type rk -p_ts_rk_type 4 -p_ts_adapt_type none -p_ts_dt 0.05 -p_ts_max_time 1", &pp, &rp));
+    csph_test::near("(b) ARKODE RK4 - PETSc TSRK4 at t = 1 (dt = 0.05)", ra.y - rp.y, 0, 1e-13);
+    csph_test::near("(b) same number of steps", (double)ra.steps, (double)rp.steps, 0);
+    csph_test::near("(b) final time", ra.t, 1.0, 1e-14);
+    long steps, nfe;
+    PetscCall(CsphTSARKodeGetStats(ra.ts, &steps, &nfe, nullptr, nullptr));
+    csph_test::near("(e) RK4 fixed step: RHS == 1 + 4 steps", (double)nfe, 1.0 + 4.0 * steps, 0);
+    PetscBool fixed;
+    PetscCall(ViewContains(ra.ts, "mode: fixed step", &fixed));
+    csph_test::truth("(b) TSView shows fixed-step mode", fixed);
+    PetscCall(TSDestroy(&ra.ts));
+    PetscCall(VecDestroy(&ra.u));
+  }
+
+  // (c) temporal order on y' = -2 t y^2 (SSPRK3 without -ts_adapt_type none: no embedding, fixed anyway)
+  {
+    PetscReal e1, e2;
+    PetscCall(FixedStepError("RK4", 0.1, &e1));
+    PetscCall(FixedStepError("RK4", 0.05, &e2));
+    std::printf("     RK4 errors %.3e %.3e\n", (double)e1, (double)e2);
+    csph_test::near("(c) measured order of RK4", std::log2(e1 / e2), 4.0, 0.3);
+    PetscCall(FixedStepError("SSPRK3", 0.1, &e1));
+    PetscCall(FixedStepError("SSPRK3", 0.05, &e2));
+    std::printf("     SSPRK3 errors %.3e %.3e\n", (double)e1, (double)e2);
+    csph_test::near("(c) measured order of SSPRK3", std::log2(e1 / e2), 3.0, 0.3);
+  }
+
+  // (d) adaptive steps bounded by the stable-step function (0.01), tolerances that alone would allow more
+  {
+    Problem p;
+    Run r;
+    p.stable_dt = 0.01;
+    PetscCall(Solve("d_", "-d_ts_type arkode -d_ts_rtol 1e-3 -d_ts_atol 1e-3 -d_ts_max_time 1", &p, &r));
+    std::printf("     steps taken in [%.17g, %.17g], %d steps\n", (double)p.min_dt_taken, (double)p.max_dt_taken, (int)r.steps);
+    csph_test::truth("(d) no step above the stable dt 0.01", p.max_dt_taken <= 0.01 * (1 + 1e-12));
+    csph_test::near("(d) the bound is reached (CFL fraction compensated)", p.max_dt_taken, 0.01, 1e-12);
+    csph_test::truth("(d) at least 100 steps", r.steps >= 100);
+    csph_test::near("(d) final time", r.t, 1.0, 1e-14);
+  }
+
+  // (f) fixed step: an inadmissible stage (y <= 0.5 from t ~ ln 2 on) ends the solve as diverged
+  {
+    Problem p;
+    Run r;
+    p.min_state = 0.5;
+    PetscCall(PetscOptionsInsertString(nullptr, "-f_ts_error_if_step_fails false"));
+    PetscCall(Solve("f_", "-f_ts_type arkode -f_ts_arkode_erk_table RK4 -f_ts_dt 0.1 -f_ts_max_time 2", &p, &r));
+    csph_test::truth("(f) fixed step, inadmissible stage: TS_DIVERGED_STEP_REJECTED", r.reason == TS_DIVERGED_STEP_REJECTED);
+    csph_test::near("(f) stopped at the last admissible step t = 0.6", r.t, 0.6, 1e-12);
+    csph_test::near("(f) solution there is the step's result", r.y, std::exp(-0.6), 1e-6);
+    csph_test::near("(f) one rejection", (double)r.rejections, 1, 0);
+  }
+
+  // (g) adaptive: an inadmissible stage (y < 0 for the initial step 5) is retried with a smaller step
+  {
+    Problem p;
+    Run r;
+    p.min_state = 0.0;
+    PetscCall(Solve("g_", "-g_ts_type arkode -g_ts_rtol 1e-8 -g_ts_atol 1e-12 -g_ts_dt 5 -g_ts_max_time 10", &p, &r, PETSC_TRUE));
+    long nother;
+    PetscCall(CsphTSARKodeGetStats(r.ts, nullptr, nullptr, nullptr, &nother));
+    csph_test::truth("(g) adaptive, inadmissible stage: converged", r.reason == TS_CONVERGED_TIME);
+    csph_test::truth("(g) inadmissible stages counted (stats and TSGetStepRejections)", nother >= 1 && r.rejections >= nother);
+    csph_test::near("(g) y(10) after the retries (relative)", r.y / std::exp(-10.0), 1, 1e-6);
+    PetscCall(TSDestroy(&r.ts));
+    PetscCall(VecDestroy(&r.u));
+  }
+
+  // (h) -ts_max_steps ends the solve like for PETSc's own types
+  {
+    Problem p;
+    Run r;
+    PetscCall(Solve("h_", "-h_ts_type arkode -h_ts_max_steps 5 -h_ts_max_time 100", &p, &r));
+    csph_test::near("(h) -ts_max_steps 5: TSGetStepNumber", (double)r.steps, 5, 0);
+    csph_test::truth("(h) converged by step count", r.reason == TS_CONVERGED_ITS);
+  }
+
+  // (i) -ts_exact_final_time stepover: the last step passes max_time
+  {
+    Problem p;
+    Run r;
+    PetscCall(Solve("s_", "-s_ts_type arkode -s_ts_arkode_erk_table RK4 -s_ts_dt 0.3 -s_ts_max_time 1 -s_ts_exact_final_time stepover", &p, &r));
+    csph_test::near("(i) stepover: solve time 4 x 0.3", r.t, 1.2, 1e-14);
+  }
+
+  // (j) every ARKODE table by name reaches t = 1 accurately (KNOTH_WOLKE has no embedding: fixed dt)
+  {
+    const char *names[] = {"ARKODE_HEUN_EULER_2_1_2", "ARKODE_BOGACKI_SHAMPINE_4_2_3", "ARKODE_ARK324L2SA_ERK_4_2_3",
+                           "ARKODE_ZONNEVELD_5_3_4", "ARKODE_ARK436L2SA_ERK_6_3_4", "ARKODE_SAYFY_ABURUB_6_3_4",
+                           "ARKODE_CASH_KARP_6_4_5", "ARKODE_FEHLBERG_6_4_5", "ARKODE_DORMAND_PRINCE_7_4_5",
+                           "ARKODE_ARK548L2SA_ERK_8_4_5", "ARKODE_VERNER_8_5_6", "ARKODE_FEHLBERG_13_7_8",
+                           "ARKODE_KNOTH_WOLKE_3_3", "ARKODE_ARK437L2SA_ERK_7_3_4", "ARKODE_ARK548L2SAb_ERK_8_4_5"};
+    PetscReal worst = 0, worst_t = 0;
+    PetscBool modes_ok = PETSC_TRUE;
+    for (const char *name : names) {
+      char options[256];
+      Problem p;
+      Run r;
+      PetscBool fixed, adaptive;
+      PetscCall(PetscSNPrintf(options, sizeof(options), "-t_ts_type arkode -t_ts_arkode_erk_table %s -t_ts_rtol 1e-8 -t_ts_atol 1e-8 -t_ts_dt 0.01 -t_ts_max_steps 1000000 -t_ts_max_time 1", name));
+      PetscCall(Solve("t_", options, &p, &r, PETSC_TRUE));
+      worst = PetscMax(worst, PetscAbsReal(r.y - std::exp(-1.0)));
+      worst_t = PetscMax(worst_t, PetscAbsReal(r.t - 1));
+      PetscCall(ViewContains(r.ts, "mode: fixed", &fixed));
+      PetscCall(ViewContains(r.ts, "mode: adaptive", &adaptive));
+      if (std::strcmp(name, "ARKODE_KNOTH_WOLKE_3_3") ? !adaptive : !fixed) modes_ok = PETSC_FALSE;
+      PetscCall(TSDestroy(&r.ts));
+      PetscCall(VecDestroy(&r.u));
+    }
+    csph_test::near("(j) all 15 ARKODE tables: worst |y(1) - exp(-1)|", worst, 0, 1e-6);
+    csph_test::near("(j) all 15 ARKODE tables: worst |t_final - 1|", worst_t, 0, 1e-14);
+    csph_test::truth("(j) adaptive with an embedding, fixed without", modes_ok);
+  }
+  PetscFunctionReturn(0);
+}
+} // namespace
+
+int main(int argc, char **argv) {
+  PetscCall(PetscInitialize(&argc, &argv, nullptr, nullptr));
+  PetscCall(RunTests());
+  PetscCall(PetscFinalize());
+  return csph_test::finish();
+}
