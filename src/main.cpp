@@ -93,6 +93,8 @@ struct RunCtx {
   Vec last_good = nullptr;   // the last accepted state, kept so a failed run loses nothing
   PetscReal last_good_t = 0;
   char failure[512] = "";    // what went wrong, where and when
+  bool failed = false;       // the run stopped and said so
+  char stage_failure[512] = ""; // the last stage the domain check rejected
   Scene scene;
 };
 
@@ -123,8 +125,10 @@ static PetscErrorCode PostStep(TS ts) {
 static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) {
   RunCtx *run;
   PetscFunctionBeginUser;
+  char msg[400];
   PetscCall(TSGetApplicationContext(ts, &run));
-  PetscCall(SPHDiagnose(&run->sph, Y, nullptr, 0, accept));
+  PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept));
+  if (!*accept) PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));
   PetscFunctionReturn(0);
 }
 
@@ -210,6 +214,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(TSSetSolution(ts, U));
   PetscCall(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetMaxSteps(ts, PETSC_MAX_INT));
+  PetscCall(TSSetErrorIfStepFails(ts, PETSC_FALSE)); // a failed step ends TSSolve with a reason; we report it
   PetscCall(CsphTSSetStableDt(ts, SPHStableDt, &sph));
   PetscCall(CsphTSSetStateCheck(ts, SPHCheckState, &sph));
   PetscCall(TSSetFunctionDomainError(ts, DomainCheck));
@@ -278,7 +283,7 @@ static PetscErrorCode Run(RunCtx &run) {
       PetscCall(SPHDiagnose(&sph, U, msg, sizeof(msg), &ok));
       PetscCall(TSGetTimeStep(ts, &dt));
       PetscCall(PetscSNPrintf(run.failure, sizeof(run.failure), "%s (%s) at t = %.10g, dt = %g after %" PetscInt_FMT " rejected steps",
-                              ok ? "the integrator gave up" : msg, TSConvergedReasons[reason], (double)t_end, (double)dt, rejected));
+                              ok ? (run.stage_failure[0] ? run.stage_failure : "the integrator gave up") : msg, TSConvergedReasons[reason], (double)t_end, (double)dt, rejected));
     }
     std::string saved;
     if (has_csv) {
@@ -291,6 +296,7 @@ static PetscErrorCode Run(RunCtx &run) {
     PetscCall(VecDestroy(&U));
     PetscCall(VecDestroy(&impulse_vec));
     PetscCall(VecDestroy(&run.last_good));
+    run.failed = true;
     SETERRQ(comm, PETSC_ERR_NOT_CONVERGED, "run failed");
   }
 
@@ -337,10 +343,21 @@ int main(int argc, char **argv) {
   if (pre) return pre == 2 ? 0 : 1;
   PetscCall(PetscInitialize(&argc, &argv, scene_file.empty() ? nullptr : scene_file.c_str(), help));
   PetscCall(PetscOptionsClearValue(nullptr, "-scene")); // consumed above
+  // errors of the run are reported in one line (no PETSc traceback) and give exit code 1
+  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
   RunCtx *run = new RunCtx;
   PetscErrorCode ierr = Run(*run);
+  const bool reported = run->failed;
   delete run;
+  PetscCall(PetscPopErrorHandler());
   if (ierr) {
+    const char *text = nullptr;
+    char *specific = nullptr;
+    PetscErrorMessage(ierr, &text, &specific);
+    if (!reported) // a failed run has already said what happened
+      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, PETSC_STDERR, "csph error: %s%s%s\n", specific && specific[0] ? specific : "", specific && specific[0] ? "" : " ",
+                             specific && specific[0] ? "" : (text ? text : "")));
+    PetscCall(PetscOptionsClear(nullptr)); // no "option left" warnings after an error
     PetscCall(PetscFinalize());
     return 1;
   }

@@ -5,6 +5,7 @@
 #include <cstdio> // arkode_butcher.h uses FILE without including <stdio.h>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include <petsc/private/tsimpl.h>
 
@@ -39,6 +40,7 @@ struct TS_ARKode {
   MPI_Comm comm = MPI_COMM_NULL; // SUNContext_Create keeps a pointer to it
   SUNContext sunctx = nullptr;
   ARKodeButcherTable B = nullptr;
+  PetscBool fsal_stage_added = PETSC_FALSE; // B has the extra stage of MakeFSALIfNeeded
   N_Vector y = nullptr; // wraps ts->vec_sol (N_VMake_Petsc, no copy)
   void *mem = nullptr;
   PetscBool adaptive = PETSC_FALSE;
@@ -101,6 +103,34 @@ PetscErrorCode LoadTable(PetscInt index, ARKodeButcherTable *B) {
 }
 
 PetscBool TableIsEmbedded(ARKodeButcherTable B) { return (B->d && B->p > 0) ? PETSC_TRUE : PETSC_FALSE; }
+
+// ERKStep 6.4 treats every table whose last node is c_s = 1 as FSAL: it reuses the last stage's RHS
+// as f(t_n+1, y_n+1) even when that stage is not y_n+1 (b != A[s-1]), e.g. RK4, Heun-Euler, Verner,
+// Fehlberg 13, which silently loses accuracy. Such a table gets the extra stage y_n+1 (A row = b,
+// c = 1, b = d = 0): the method is unchanged, now truly FSAL, at the s RHS per step it costs anyway.
+PetscErrorCode MakeFSALIfNeeded(ARKodeButcherTable *B, PetscBool *augmented) {
+  const ARKodeButcherTable T = *B;
+  const int s = T->stages, n = s + 1;
+  PetscFunctionBeginUser;
+  *augmented = PETSC_FALSE;
+  PetscBool fsal = PETSC_TRUE;
+  for (int j = 0; j < s; j++) fsal = (fsal && PetscAbsReal(T->b[j] - T->A[s - 1][j]) <= 1e-14) ? PETSC_TRUE : PETSC_FALSE;
+  if (PetscAbsReal(T->c[s - 1] - 1) > 1e-14 || fsal) PetscFunctionReturn(0);
+  std::vector<realtype> c(n, 0), A(n * n, 0), b(n, 0), d(n, 0);
+  for (int i = 0; i < s; i++) {
+    c[i] = T->c[i];
+    b[i] = T->b[i];
+    d[i] = T->d ? T->d[i] : 0;
+    for (int j = 0; j < i; j++) A[i * n + j] = T->A[i][j];
+    A[s * n + i] = T->b[i];
+  }
+  c[s] = 1;
+  *B = ARKodeButcherTable_Create(n, T->q, T->p, c.data(), A.data(), b.data(), T->d ? d.data() : nullptr);
+  ARKodeButcherTable_Free(T);
+  PetscCheck(*B, PETSC_COMM_SELF, PETSC_ERR_LIB, "ARKodeButcherTable_Create failed");
+  *augmented = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Callbacks given to ARKODE (C interface: they store PETSc errors and return a nonzero flag)
@@ -178,16 +208,26 @@ PetscErrorCode ARKodeDestroyMemory(TS ts) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ARKodeCreateMemory(TS ts) {
-  TS_ARKode *ark = GetData(ts);
+// Adaptive mode: the table has an embedding and the TSAdapt is not "none".
+PetscErrorCode WantsAdaptive(TS ts, ARKodeButcherTable B, PetscBool *adaptive) {
   TSAdapt adapt;
   PetscBool adapt_none;
   PetscFunctionBeginUser;
-  PetscCall(ARKodeDestroyMemory(ts));
-  PetscCall(LoadTable(ark->table, &ark->B));
   PetscCall(TSGetAdapt(ts, &adapt));
   PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &adapt_none));
-  ark->adaptive = (TableIsEmbedded(ark->B) && !adapt_none) ? PETSC_TRUE : PETSC_FALSE;
+  *adaptive = (TableIsEmbedded(B) && !adapt_none) ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ARKodeCreateMemory(TS ts) {
+  TS_ARKode *ark = GetData(ts);
+  TSAdapt adapt;
+  PetscFunctionBeginUser;
+  PetscCall(ARKodeDestroyMemory(ts));
+  PetscCall(LoadTable(ark->table, &ark->B));
+  PetscCall(MakeFSALIfNeeded(&ark->B, &ark->fsal_stage_added));
+  PetscCall(TSGetAdapt(ts, &adapt));
+  PetscCall(WantsAdaptive(ts, ark->B, &ark->adaptive));
 
   ark->comm = PetscObjectComm((PetscObject)ts);
   PetscCheck(SUNContext_Create(&ark->comm, &ark->sunctx) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "SUNContext_Create failed");
@@ -236,7 +276,12 @@ PetscErrorCode ARKodeSyncWithTS(TS ts) {
   PetscObjectState state;
   PetscFunctionBeginUser;
   PetscCall(PetscObjectGetId((PetscObject)ts->vec_sol, &id));
-  if (!ark->mem || id != ark->vec_id) PetscCall(ARKodeCreateMemory(ts));
+  if (ark->mem) { // a new solution Vec or a changed TSAdapt type needs a new ARKODE memory
+    PetscBool adaptive;
+    PetscCall(WantsAdaptive(ts, ark->B, &adaptive));
+    if (id != ark->vec_id || adaptive != ark->adaptive) PetscCall(ARKodeDestroyMemory(ts));
+  }
+  if (!ark->mem) PetscCall(ARKodeCreateMemory(ts));
   PetscCall(PetscObjectStateGet((PetscObject)ts->vec_sol, &state));
   const PetscBool new_dt = ts->time_step != ark->dt_sync ? PETSC_TRUE : PETSC_FALSE;
   if (!ark->adaptive && new_dt) ark->dt_fixed = ts->time_step;
@@ -395,9 +440,12 @@ PetscErrorCode TSView_ARKode(TS ts, PetscViewer viewer) {
   PetscFunctionBeginUser;
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
   if (!ascii) PetscFunctionReturn(0);
-  PetscCall(PetscViewerASCIIPrintf(viewer, "  ARKODE ERKStep (SUNDIALS %s), Butcher table %s", SUNDIALS_VERSION, kTableNames[ark->table]));
-  if (ark->B) PetscCall(PetscViewerASCIIPrintf(viewer, ": %d stages, order %d, embedding order %d", ark->B->stages, ark->B->q, ark->B->p));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "\n"));
+  char table[256] = "";
+  if (ark->B) {
+    PetscCall(PetscSNPrintf(table, sizeof(table), ": %d stages, order %d, embedding order %d%s", ark->B->stages - (ark->fsal_stage_added ? 1 : 0), ark->B->q,
+                            ark->B->p, ark->fsal_stage_added ? " (+ stage y_n+1: ARKODE 6.4 takes c_s = 1 for FSAL)" : ""));
+  }
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  ARKODE ERKStep (SUNDIALS %s), Butcher table %s%s\n", SUNDIALS_VERSION, kTableNames[ark->table], table));
   if (!ark->mem) {
     PetscCall(PetscViewerASCIIPrintf(viewer, "  mode: adaptive if the table has an embedding and -ts_adapt_type is not none (decided at the first step)\n"));
     PetscFunctionReturn(0);

@@ -1,6 +1,7 @@
 // Unit test of the TS type "arkode" (numerics/ts_arkode): accuracy, exact final time, agreement with
 // PETSc's TSRK 4, temporal order of RK4/SSPRK3, the stable-step bound, state-check failures, statistics.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <petscts.h>
@@ -18,7 +19,9 @@ struct Problem {
   long rhs_evals = 0;
   PetscReal stable_dt = PETSC_MAX_REAL; // returned by the attached stable-step function
   PetscReal min_state = PETSC_MIN_REAL; // states with min(U) <= min_state are not admissible
+  PetscReal rhs_error_after = PETSC_MAX_REAL; // the RHS raises a PETSc error beyond this time
   PetscReal max_dt_taken = 0, min_dt_taken = PETSC_MAX_REAL, t_last = 0;
+  PetscReal max_dt_next = 0; // largest TSGetTimeStep seen by the monitor (ARKODE's next step)
 };
 
 PetscReal Exact(Ode ode, PetscReal t) { return ode == Ode::Decay ? std::exp(-t) : 1 / (1 + t * t); }
@@ -27,6 +30,7 @@ PetscErrorCode RHS(TS, PetscReal t, Vec U, Vec F, void *ctx) {
   Problem *p = static_cast<Problem *>(ctx);
   PetscFunctionBeginUser;
   p->rhs_evals++;
+  PetscCheck(t <= p->rhs_error_after, PETSC_COMM_SELF, PETSC_ERR_USER, "RHS error requested by the test at t = %g", (double)t);
   if (p->ode == Ode::Decay) {
     PetscCall(VecAXPBY(F, -1.0, 0.0, U));
   } else {
@@ -50,14 +54,18 @@ PetscErrorCode CheckState(TS, PetscReal, Vec U, PetscBool *ok, void *ctx) {
 }
 
 // Records the steps actually taken (time differences between monitor calls).
-PetscErrorCode StepMonitor(TS, PetscInt step, PetscReal t, Vec, void *ctx) {
+PetscErrorCode StepMonitor(TS ts, PetscInt step, PetscReal t, Vec, void *ctx) {
   Problem *p = static_cast<Problem *>(ctx);
+  PetscReal dt;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  if (step > 0) p->max_dt_next = PetscMax(p->max_dt_next, dt);
   if (step > 0) {
     p->max_dt_taken = PetscMax(p->max_dt_taken, t - p->t_last);
     p->min_dt_taken = PetscMin(p->min_dt_taken, t - p->t_last);
   }
   p->t_last = t;
-  return 0;
+  PetscFunctionReturn(0);
 }
 
 struct Run {
@@ -96,25 +104,37 @@ PetscErrorCode Solve(const char *prefix, const char *options, Problem *p, Run *r
   PetscFunctionReturn(0);
 }
 
+// TSView printed to a temporary file (rank 0), searched for `what`.
 PetscErrorCode ViewContains(TS ts, const char *what, PetscBool *found) {
-  char buf[4096] = "";
+  PetscMPIInt rank;
   PetscViewer viewer;
+  char buf[8192] = "";
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerStringOpen(PETSC_COMM_SELF, buf, sizeof(buf), &viewer));
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  FILE *fp = rank ? nullptr : std::tmpfile();
+  PetscCheck(rank || fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "tmpfile() failed");
+  PetscCall(PetscViewerASCIIOpenWithFILE(PETSC_COMM_WORLD, fp, &viewer));
   PetscCall(TSView(ts, viewer));
   PetscCall(PetscViewerDestroy(&viewer));
-  *found = std::strstr(buf, what) ? PETSC_TRUE : PETSC_FALSE;
+  if (!rank) {
+    std::rewind(fp);
+    buf[std::fread(buf, 1, sizeof(buf) - 1, fp)] = 0;
+    std::fclose(fp);
+  }
+  PetscMPIInt hit = std::strstr(buf, what) ? 1 : 0;
+  PetscCallMPI(MPI_Bcast(&hit, 1, MPI_INT, 0, PETSC_COMM_WORLD));
+  *found = hit ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionReturn(0);
 }
 
-// Error at t = 1 of `table` with fixed step dt on the nonlinear problem.
+// Error at t = 1 of `table` with fixed step dt on the nonlinear problem (-ts_adapt_type none).
 PetscErrorCode FixedStepError(const char *table, PetscReal dt, PetscReal *err) {
   char options[256];
   Problem p;
   Run r;
   PetscFunctionBeginUser;
   p.ode = Ode::Nonlinear;
-  PetscCall(PetscSNPrintf(options, sizeof(options), "-o_ts_type arkode -o_ts_arkode_erk_table %s -o_ts_dt %g -o_ts_max_time 1", table, (double)dt));
+  PetscCall(PetscSNPrintf(options, sizeof(options), "-o_ts_type arkode -o_ts_arkode_erk_table %s -o_ts_adapt_type none -o_ts_dt %g -o_ts_max_time 1", table, (double)dt));
   PetscCall(Solve("o_", options, &p, &r));
   *err = PetscAbsReal(r.y - Exact(Ode::Nonlinear, 1.0));
   PetscFunctionReturn(0);
@@ -203,7 +223,9 @@ PetscErrorCode RunTests() {
     p.stable_dt = 0.01;
     PetscCall(Solve("d_", "-d_ts_type arkode -d_ts_rtol 1e-3 -d_ts_atol 1e-3 -d_ts_max_time 1", &p, &r));
     std::printf("     steps taken in [%.17g, %.17g], %d steps\n", (double)p.min_dt_taken, (double)p.max_dt_taken, (int)r.steps);
-    csph_test::truth("(d) no step above the stable dt 0.01", p.max_dt_taken <= 0.01 * (1 + 1e-12));
+    std::printf("     largest TSGetTimeStep after a step %.17g\n", (double)p.max_dt_next);
+    csph_test::truth("(d) no step above the stable dt 0.01 (time differences, 1e-12 relative)", p.max_dt_taken <= 0.01 * (1 + 1e-12));
+    csph_test::truth("(d) ARKODE's next step (TSGetTimeStep) never above 0.01", p.max_dt_next <= 0.01);
     csph_test::near("(d) the bound is reached (CFL fraction compensated)", p.max_dt_taken, 0.01, 1e-12);
     csph_test::truth("(d) at least 100 steps", r.steps >= 100);
     csph_test::near("(d) final time", r.t, 1.0, 1e-14);
@@ -254,6 +276,27 @@ PetscErrorCode RunTests() {
     csph_test::near("(i) stepover: solve time 4 x 0.3", r.t, 1.2, 1e-14);
   }
 
+  // (k) a PETSc error raised in the RHS comes back from TSSolve as that error, not a crash
+  {
+    Problem p;
+    TS ts;
+    Vec u;
+    p.rhs_error_after = 0.5;
+    PetscCall(TSCreate(PETSC_COMM_WORLD, &ts));
+    PetscCall(TSSetType(ts, CSPH_TSARKODE));
+    PetscCall(TSSetRHSFunction(ts, nullptr, RHS, &p));
+    PetscCall(TSSetMaxTime(ts, 1.0));
+    PetscCall(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));
+    PetscCall(VecCreateMPI(PETSC_COMM_WORLD, PETSC_DECIDE, 1, &u));
+    PetscCall(VecSet(u, 1.0));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
+    const PetscErrorCode ierr = TSSolve(ts, u);
+    PetscCall(PetscPopErrorHandler());
+    csph_test::near("(k) RHS error propagated by TSSolve (PETSC_ERR_USER)", (double)ierr, (double)PETSC_ERR_USER, 0);
+    PetscCall(TSDestroy(&ts));
+    PetscCall(VecDestroy(&u));
+  }
+
   // (j) every ARKODE table by name reaches t = 1 accurately (KNOTH_WOLKE has no embedding: fixed dt)
   {
     const char *names[] = {"ARKODE_HEUN_EULER_2_1_2", "ARKODE_BOGACKI_SHAMPINE_4_2_3", "ARKODE_ARK324L2SA_ERK_4_2_3",
@@ -281,6 +324,19 @@ PetscErrorCode RunTests() {
     csph_test::near("(j) all 15 ARKODE tables: worst |y(1) - exp(-1)|", worst, 0, 1e-6);
     csph_test::near("(j) all 15 ARKODE tables: worst |t_final - 1|", worst_t, 0, 1e-14);
     csph_test::truth("(j) adaptive with an embedding, fixed without", modes_ok);
+
+    // fixed-step order of each ARKODE table (the tables with c_s = 1 need the FSAL workaround)
+    const int orders[] = {2, 3, 3, 4, 4, 4, 5, 5, 5, 5, 6, 8, 3, 4, 5};
+    PetscReal worst_defect = 0;
+    for (int i = 0; i < 15; i++) {
+      const PetscReal dt = orders[i] > 5 ? 0.25 : (orders[i] > 3 ? 0.1 : 0.025); // asymptotic, above roundoff
+      PetscReal e1, e2;
+      PetscCall(FixedStepError(names[i], 2 * dt, &e1));
+      PetscCall(FixedStepError(names[i], dt, &e2));
+      std::printf("     %-30s order %d measured %.2f (errors %.2e %.2e)\n", names[i], orders[i], (double)std::log2(e1 / e2), (double)e1, (double)e2);
+      worst_defect = PetscMax(worst_defect, orders[i] - std::log2(e1 / e2));
+    }
+    csph_test::truth("(j) fixed step: every ARKODE table within 0.5 of its order or better", worst_defect < 0.5);
   }
   PetscFunctionReturn(0);
 }

@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""Bad input gets a clear error naming the problem, exit code 1, and no output file; a run that goes
+unstable stops with the particle, position and time, exit code 1, and its last good state written
+to FILE.lastgood.csv instead of FILE."""
+import os
+import tempfile
+import csphtest as T
+
+R0 = "-scene_region0"
+CASES = [
+    ("unknown scene", ["-scene", "nosuch"], "unknown scene 'nosuch'"),
+    ("scene without a name", ["-scene"], "-scene needs a scene name"),
+    ("negative density", ["-scene", "paper32", R0, "0,0.05,500,-1,1,0.005,1.4"], "density must be positive"),
+    ("zero density", ["-scene", "paper32", R0, "0,0.05,500,0,1,0.005,1.4"], "density must be positive"),
+    ("negative pressure", ["-scene", "paper32", R0, "0,0.05,500,1,1,-0.005,1.4"], "pressure must be >= 0"),
+    ("gamma <= 1", ["-scene", "paper32", R0, "0,0.05,500,1,1,0.005,1"], "gamma must be > 1"),
+    ("n < 1", ["-scene", "paper32", R0, "0,0.05,0,1,1,0.005,1.4"], "n must be a whole number >= 1"),
+    ("overlapping regions", ["-scene", "paper32", R0, "0,0.06,500,1,1,0.005,1.4"], "overlaps region"),
+    ("gap between regions", ["-scene", "paper32", R0, "0,0.04,500,1,1,0.005,1.4"], "leaves a gap"),
+    ("region with x1 <= x0", ["-scene", "paper32", R0, "0.05,0.05,500,1,1,0.005,1.4"], "needs x1 > x0"),
+    ("too few region values", ["-scene", "paper32", R0, "0,0.05,500,1,1"], "needs 7 values"),
+    ("non-numeric value", ["-scene", "paper32", R0, "0,0.05,500,abc,1,0.005,1.4"], "no numeric value"),
+    ("missing region key", ["-scene", "paper32", "-scene_regions", "3"], "Missing scene key -scene_region2"),
+    ("no scene at all", [], "Missing scene key -scene_regions"),
+    ("periodic on one end", ["-scene", "toro1", "-scene_bc_left", "periodic"], "Periodic boundaries must be set on both ends"),
+    ("unknown boundary", ["-scene", "toro1", "-scene_bc_left", "sticky"], "Unknown option sticky"),
+    ("final time <= 0", ["-scene", "paper32", "-ts_max_time", "0"], "final time -ts_max_time must be positive"),
+    ("unknown Riemann solver", ["-scene", "paper32", "-sph_riemann", "hllc"], "Unknown option hllc for -sph_riemann"),
+    ("known-wrong scheme", ["-scene", "paper32", "-sph_weights", "consistent", "-sph_cspm", "all"], "is refused"),
+    ("negative CFL", ["-scene", "paper32", "-sph_cfl", "-1"], "-sph_cfl must be positive"),
+    ("bad refine", ["-scene", "paper32", "-scene_refine", "0"], "-scene_refine must be positive"),
+]
+
+with tempfile.TemporaryDirectory() as tmp:
+    out = os.path.join(tmp, "out.csv")
+    for label, args, message in CASES:
+        _, _, proc = T.run(args + ["-final_csv", out], expect_fail=True)
+        text = proc.stdout + proc.stderr
+        T.check("%s: exit 1, message '%s', no output file" % (label, message),
+                proc.returncode == 1 and message in text and "csph error" in text and not os.path.exists(out),
+                "(exit %d)" % proc.returncode)
+    _, _, proc = T.run(["-scene", "paper32", "-final_csv", os.path.join(tmp, "nodir", "x.csv")], expect_fail=True)
+    T.check("unwritable output path: refused before the run", proc.returncode == 1 and "Cannot write the output file" in proc.stderr
+            and "csph summary" not in proc.stdout)
+
+    # an unstable run: forward Euler with a fixed step far above the CFL bound
+    _, _, proc = T.run(["-scene", "paper32", "-ts_type", "euler", "-ts_adapt_type", "none", "-ts_dt", "2e-4", "-final_csv", out], expect_fail=True)
+    text = proc.stdout + proc.stderr
+    print(text.strip().splitlines()[-1])
+    T.check("unstable run: exit 1 with particle and time named", proc.returncode == 1 and "particle" in text and "at t =" in text)
+    T.check("unstable run: FILE not written, FILE.lastgood.csv written", not os.path.exists(out) and os.path.exists(out + ".lastgood.csv"))
+T.finish()
