@@ -34,6 +34,7 @@ static const char help[] =
 #include "numerics/adapt_sphcfl.hpp"
 #include "numerics/stable_dt.hpp"
 #include "numerics/step_guard.hpp"
+#include "numerics/ts_arkode.hpp"
 #include "scene/reference.hpp"
 #include "scene/scene.hpp"
 #include "sph/sph.hpp"
@@ -177,6 +178,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
   PetscCall(CsphTSAdaptRegisterSPHCFL());
+  PetscCall(CsphTSRegisterARKode());
 
   // scene, scheme, run options
   PetscCall(SceneSetFromOptions(comm, &run.scene));
@@ -320,6 +322,14 @@ static PetscErrorCode Run(RunCtx &run) {
     std::snprintf(buf, sizeof(buf), " wall_impulse=%.6e dmomentum_walls=%.3e", (double)(I[0] - I[1]), (double)(std::fabs(net) / tot0.momentum_scale));
     extra = buf;
     PetscCall(VecRestoreArrayRead(impulse_vec, &I));
+  }
+  if (!std::strcmp(ts_type, CSPH_TSARKODE)) { // ARKODE's own statistics, beside PETSc's
+    long a_steps, a_rhs, a_rej_err, a_rej_other;
+    char buf[160];
+    PetscCall(CsphTSARKodeGetStats(ts, &a_steps, &a_rhs, &a_rej_err, &a_rej_other));
+    std::snprintf(buf, sizeof(buf), " arkode_steps=%ld arkode_rhs_evals=%ld arkode_rejected_error=%ld arkode_rejected_stage=%ld", a_steps, a_rhs, a_rej_err,
+                  a_rej_other);
+    extra += buf;
   }
   PetscCall(PetscPrintf(comm,
                         "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "

@@ -41,8 +41,9 @@ PetscErrorCode RHS(TS, PetscReal t, Vec U, Vec F, void *ctx) {
 }
 
 PetscErrorCode StableDt(TS, Vec, PetscReal *dt_max, void *ctx) {
+  PetscFunctionBeginUser;
   *dt_max = static_cast<Problem *>(ctx)->stable_dt;
-  return 0;
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode CheckState(TS, PetscReal, Vec U, PetscBool *ok, void *ctx) {
