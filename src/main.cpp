@@ -64,6 +64,12 @@ static std::vector<std::string> SceneNames() {
 
 // Returns 0 to go on, 1 for an error, 2 for "done" (-scene_list).
 static int PreParse(int argc, char **argv, std::string *scene_file) {
+  bool help = false, scene_given = false;
+  for (int k = 1; k < argc; ++k) {
+    help = help || !std::strcmp(argv[k], "-help") || !std::strcmp(argv[k], "--help");
+    scene_given = scene_given || !std::strcmp(argv[k], "-scene") || !std::strcmp(argv[k], "-options_file") || !std::strcmp(argv[k], "-scene_regions");
+  }
+  if (help && !scene_given) *scene_file = OptionsDir() + "/paper32.opts"; // -help alone lists every option on the default scene
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "-scene_list")) {
       std::printf("csph scenes in %s:\n", OptionsDir().c_str());

@@ -43,6 +43,11 @@ with tempfile.TemporaryDirectory() as tmp:
     T.check("unwritable output path: refused before the run", proc.returncode == 1 and "Cannot write the output file" in proc.stderr
             and "csph summary" not in proc.stdout)
 
+    # a fixed step above the CFL bound is taken as asked, with one warning that gives the numbers
+    _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-ts_adapt_type", "none", "-ts_dt", "5e-5"], expect_fail=True)
+    T.check("fixed step above the CFL bound: runs, warns once with the numbers", proc.returncode == 0 and proc.stdout.count("exceeds the CFL bound") == 1
+            and "dt = 5e-05" in proc.stdout)
+
     # an unstable run: forward Euler with a fixed step far above the CFL bound
     _, _, proc = T.run(["-scene", "paper32", "-ts_type", "euler", "-ts_adapt_type", "none", "-ts_dt", "2e-4", "-final_csv", out], expect_fail=True)
     text = proc.stdout + proc.stderr
