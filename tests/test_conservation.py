@@ -19,6 +19,11 @@ T.below("walls (toro1): denergy", s["denergy"], 1e-12)
 T.below("walls (toro1): |momentum change - wall impulse| / scale", s["dmomentum_walls"], 1e-12)
 T.above("walls (toro1): the momentum does change (wall impulse (1 - 0.1) * 0.25)", s["wall_impulse"], 0.2249)
 
+# a contact in pressure equilibrium with randomly perturbed spacing stays at rest to round-off
+s, _, _ = T.run(["-scene", "toro1", "-scene_region0", "0,0.5,400,1,0,1,1.4", "-scene_region1", "0.5,1,50,0.125,0,1,1.4", "-scene_jitter", "0.3,7"])
+T.below("jittered contact at rest (default scheme): L1(u)", s["l1_u"], 1e-15)
+T.below("jittered contact at rest (default scheme): L1(rho)", s["l1_rho"], 1e-15)
+
 drift = []
 for cfl in (0.4, 0.2, 0.1):
     drift.append(T.run(["-scene", "paper32", "-sph_energy", "internal", "-sph_cfl", str(cfl)])[0]["denergy"])

@@ -22,6 +22,10 @@ void Reference::setup(const Scene &scene, PetscReal t) {
     f.x0 = x0;
     f.rp = exact_riemann_solve(L, R);
     exact_riemann_fan(f.rp, &f.s_min, &f.s_max);
+    // a wave of zero strength (a contact in pressure equilibrium) carries nothing: the fan is the contact
+    auto trivial = [&](const GasState &K) { return K.rho > 0 && std::fabs(f.rp.p_star - K.p) <= 1e-12 * K.p && std::fabs(f.rp.u_star - K.u) <= 1e-12 * (std::fabs(K.u) + 1e-300 + std::sqrt(K.p / K.rho)); };
+    if (trivial(L)) f.s_min = f.rp.u_star;
+    if (trivial(R)) f.s_max = f.rp.u_star;
     f.what = what;
     interfaces_.push_back(f);
   };
