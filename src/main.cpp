@@ -142,17 +142,13 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
 // Wall pressures as a quadrature integrand, so that the wall impulse is integrated with the same
 // Runge-Kutta weights as the momentum (exact momentum balance with walls).
 static PetscErrorCode WallPressureIntegrand(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
-  SPHContext *sph = static_cast<SPHContext *>(ctx);
-  PetscFunctionBeginUser;
-  Vec work;
-  PetscCall(VecDuplicate(U, &work));
-  PetscCall(SPHRHSFunction(ts, t, U, work, sph)); // wall_p_star is a by-product of the RHS
-  --sph->rhs_evals;
-  PetscCall(VecDestroy(&work));
+  PetscReal p_star[2];
   PetscScalar *f;
+  PetscFunctionBeginUser;
+  PetscCall(SPHWallPressures(static_cast<SPHContext *>(ctx), U, p_star));
   PetscCall(VecGetArray(F, &f));
-  f[0] = sph->bc_left == BC_WALL ? sph->wall_p_star[0] : 0;
-  f[1] = sph->bc_right == BC_WALL ? sph->wall_p_star[1] : 0;
+  f[0] = p_star[0];
+  f[1] = p_star[1];
   PetscCall(VecRestoreArray(F, &f));
   PetscFunctionReturn(0);
 }

@@ -1,6 +1,7 @@
 // RHS of the contact SPH (method.md §h): one Riemann solution per interacting pair, accumulated
 // into density, velocity and energy rates, with or without CSPM normalisation (paper eqs. 4-6, 10-12).
 // References: Parshikov & Medin, JCP 180 (2002); Xu, Tang & Zhang (2006); Chen et al. (1999); docs/method.md.
+#include "physics/eos.hpp"
 #include "physics/kernel.hpp"
 #include "riemann/dukowicz.hpp"
 #include "riemann/solvers.hpp"
@@ -83,7 +84,6 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
     mirror.u = -Sb.u;
     p_star = SolveWallPair(sph, Sb, mirror, sph->solves).p_star;
     v_star = 0;
-    sph->wall_p_star[side] = p_star;
   } else {
     p_star = sph->p[b];
     v_star = v_b;
@@ -97,6 +97,29 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   sph->Re[b] += w * p_star * (v_star - v_b);
   sph->RE[b] += w * p_star * v_star;
   (side == 0 ? sph->vstar_left : sph->vstar_right)[b] = v_star;
+}
+
+// p* at each wall partner of state U (0 where the end is not a wall), without a full evaluation.
+PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]) {
+  const PetscScalar *u;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetArrayRead(U, &u));
+  for (int side = 0; side < 2; ++side) {
+    p_star[side] = 0;
+    if ((side == 0 ? sph->bc_left : sph->bc_right) != BC_WALL) continue;
+    const PetscInt b = side == 0 ? 0 : sph->n - 1;
+    const PetscScalar *s = u + NFIELDS * b;
+    const PetscReal e = sph->scheme.energy == ENERGY_TOTAL ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
+    const PetscReal p = std::max(0.0, eos_pressure(sph->gamma[b], s[SRHO], e));
+    const PetscReal axis = side == 0 ? -1.0 : 1.0;
+    const PairState Sb = {s[SRHO], axis * s[SU], p, eos_sound_speed(sph->gamma[b], s[SRHO], p), sph->gamma[b]};
+    PairState mirror = Sb;
+    mirror.u = -Sb.u;
+    SolveCounts uncounted;
+    p_star[side] = SolveWallPair(sph, Sb, mirror, uncounted).p_star;
+  }
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscFunctionReturn(0);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -35,7 +35,6 @@ struct SPHContext {
   std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
   std::vector<PetscReal> vstar_left, vstar_right; // nearest contact velocities (contact motion)
   std::vector<Pair> pairs;
-  PetscReal wall_p_star[2] = {0, 0}; // p* at the left/right wall partner in the last evaluation
 
   // run statistics
   PetscInt64 rhs_evals = 0;
@@ -54,6 +53,9 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
 
 // The RHS of method.md §h: TSRHSFunction.
 PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);
+
+// p* of the wall partners of state U (index 0 left, 1 right; 0 where the end is not a wall).
+PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]);
 
 // Derived fields of one state: D = m/rho, e, p = (gamma-1) rho e, c (eos.hpp).
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u);
