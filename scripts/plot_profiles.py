@@ -119,7 +119,9 @@ def build_title(meta, path, n):
     return "  ".join(parts)
 
 
-def plot(cols, title, args):
+def plot(cols, title, args, exact=None):
+    """exact: columns of a fine-grid exact solution (csph -sph_exact_csv), drawn instead of the
+    exact values at the particle positions."""
     x = cols["x"]
     order = np.argsort(x, kind="stable")
     shown = np.ones(x.size, bool) if not args.xlim else (x >= args.xlim[0]) & (x <= args.xlim[1])
@@ -129,7 +131,11 @@ def plot(cols, title, args):
                 color="tab:blue", label="SPH")
         visible = [cols[f][shown]]
         ex = cols.get(f + "_exact")
-        if not args.no_exact and ex is not None and np.isfinite(ex).any():
+        if not args.no_exact and exact is not None:
+            ax.plot(exact["x"], exact[f], "-", lw=1.2, color="black", label="exact")
+            ax.legend(loc="best", fontsize="small")
+            visible.append(exact[f][(exact["x"] >= x.min()) & (exact["x"] <= x.max())])
+        elif not args.no_exact and ex is not None and np.isfinite(ex).any():
             ax.plot(x[order], ex[order], "-", lw=1.2, color="black", label="exact")
             ax.legend(loc="best", fontsize="small")
             visible.append(ex[shown])
@@ -190,6 +196,7 @@ def main(argv=None):
     ap.add_argument("--dpi", type=int, default=120, help="PNG resolution (default 120)")
     ap.add_argument("--marker-size", type=float, default=2.5, help="particle marker size (default 2.5)")
     ap.add_argument("--no-exact", action="store_true", help="do not draw the exact solution")
+    ap.add_argument("--exact", metavar="CSV", help="exact solution on a fine grid (csph -sph_exact_csv FILE), drawn as the line")
     argv, fixed = list(sys.argv[1:] if argv is None else argv), []
     while argv:  # let "--xlim -0.5,0.5" work despite the leading '-'
         a = argv.pop(0)
@@ -206,7 +213,12 @@ def main(argv=None):
             cols, meta = load_csv(args.input)
         out = args.output or os.path.splitext(args.input)[0] + ".png"
         title = args.title if args.title is not None else build_title(meta, args.input, len(cols["x"]))
-        save_atomic(plot(cols, title, args), out, args.dpi)
+        exact = None
+        if args.exact:
+            if not os.path.isfile(args.exact):
+                raise PlotError(f"{args.exact}: no such file")
+            exact, _ = load_csv(args.exact)
+        save_atomic(plot(cols, title, args, exact), out, args.dpi)
     except (PlotError, OSError, UnicodeDecodeError) as exc:
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return 1

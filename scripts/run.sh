@@ -8,6 +8,9 @@ bash scripts/setup.sh
 scene=${1:-paper32}
 [ $# -gt 0 ] && shift
 mkdir -p out
-./build/csph -scene "$scene" -final_csv "out/$scene.csv" "$@"
-/usr/bin/python3 scripts/plot_profiles.py "out/$scene.csv" -o "out/$scene.png" --title "csph $scene"
+rm -f "out/$scene.exact.csv"
+./build/csph -scene "$scene" -final_csv "out/$scene.csv" -sph_exact_csv "out/$scene.exact.csv" "$@"
+exact=()
+[ -f "out/$scene.exact.csv" ] && exact=(--exact "out/$scene.exact.csv")
+/usr/bin/python3 scripts/plot_profiles.py "out/$scene.csv" -o "out/$scene.png" --title "csph $scene" "${exact[@]}"
 echo "csph: wrote out/$scene.csv and out/$scene.png"

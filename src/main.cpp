@@ -26,11 +26,15 @@ static const char help[] =
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <dirent.h>
 #include <string>
+#include <unistd.h>
 #include <vector>
 #include "diagnostics/errors.hpp"
 #include "io/csv.hpp"
+#include "io/hdf5_output.hpp"
+#include "io/monitors.hpp"
 #include "numerics/adapt_sphcfl.hpp"
 #include "numerics/stable_dt.hpp"
 #include "numerics/step_guard.hpp"
@@ -103,7 +107,32 @@ struct RunCtx {
   bool failed = false;       // the run stopped and said so
   char stage_failure[512] = ""; // the last stage the domain check rejected
   Scene scene;
+  PetscInt last_good_step = 0;
+  PetscReal last_good_dt = 0;
+  Hdf5Output *h5 = nullptr;      // -sph_output FILE.h5
+  PetscInt output_every = 0;     // -sph_output_every N (steps)
+  PetscInt last_written_step = -1;
+  double output_s = 0;           // seconds spent writing inside TSSolve (not counted in wall_s)
 };
+
+// One snapshot of the TS's current state, unless this step was written already.
+static PetscErrorCode WriteSnapshot(TS ts, RunCtx *run) {
+  Vec U;
+  PetscReal t, dt;
+  PetscInt step;
+  PetscFunctionBeginUser;
+  if (!run->h5) PetscFunctionReturn(0);
+  PetscCall(TSGetStepNumber(ts, &step));
+  if (step == run->last_written_step) PetscFunctionReturn(0);
+  const double start = MPI_Wtime();
+  PetscCall(TSGetSolution(ts, &U));
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetTimeStep(ts, &dt)); // the step the integrator takes next: restart needs it
+  PetscCall(run->h5->Write(U, t, step, dt));
+  run->last_written_step = step;
+  run->output_s += MPI_Wtime() - start;
+  PetscFunctionReturn(0);
+}
 
 // Post-step: a state that left the physical states stops the run (integrators that cannot
 // reject a step get here with it); otherwise it becomes the last good state.
@@ -125,6 +154,9 @@ static PetscErrorCode PostStep(TS ts) {
   }
   PetscCall(VecCopy(U, run->last_good));
   run->last_good_t = t;
+  PetscCall(TSGetStepNumber(ts, &run->last_good_step));
+  PetscCall(TSGetTimeStep(ts, &run->last_good_dt));
+  if (run->output_every > 0 && run->last_good_step % run->output_every == 0) PetscCall(WriteSnapshot(ts, run));
   PetscFunctionReturn(0);
 }
 
@@ -171,11 +203,30 @@ static std::string Field(bool valid, PetscReal v) {
   return buf;
 }
 
+// The exact solution on a fine uniform grid over the particles' extent (-sph_exact_csv).
+static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, const Profiles &prof, const Reference &ref) {
+  const int npts = 2001;
+  const PetscReal a = *std::min_element(prof.x.begin(), prof.x.end()), b = *std::max_element(prof.x.begin(), prof.x.end());
+  const PetscReal nan = std::numeric_limits<PetscReal>::quiet_NaN();
+  CsvTable t;
+  t.names = {"x", "rho", "u", "p", "e"};
+  t.cols.assign(5, {});
+  for (int k = 0; k < npts; ++k) {
+    const PetscReal x = a + (b - a) * k / (npts - 1);
+    const ReferenceState r = ref.sample(x);
+    const PetscReal v[5] = {x, r.rho, r.vacuum ? nan : r.u, r.p, r.vacuum ? nan : r.e};
+    for (int q = 0; q < 5; ++q) t.cols[q].push_back(v[q]);
+  }
+  PetscCall(CsvWriteAtomic(comm, path, t));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Run(RunCtx &run) {
   MPI_Comm comm = PETSC_COMM_WORLD;
   PetscMPIInt size;
-  char csv_path[PETSC_MAX_PATH_LEN] = "";
-  PetscBool has_csv, set;
+  char csv_path[PETSC_MAX_PATH_LEN] = "", exact_path[PETSC_MAX_PATH_LEN] = "", h5_path[PETSC_MAX_PATH_LEN] = "", restart_arg[PETSC_MAX_PATH_LEN] = "";
+  PetscBool has_csv, has_exact_csv, has_h5, has_restart, monitor_conservation = PETSC_FALSE, progress = PETSC_FALSE, progress_set, set;
+  PetscReal output_dt = 0;
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
@@ -186,15 +237,45 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(SceneSetFromOptions(comm, &run.scene));
   Scheme scheme;
   PetscCall(SchemeSetFromOptions(comm, &scheme));
-  PetscOptionsBegin(comm, nullptr, "csph run options", "");
+  PetscOptionsBegin(comm, nullptr, "csph run options: output, restart, monitors (docs/output.md)", "");
   PetscCall(PetscOptionsString("-final_csv", "Write the final state (x,rho,u,p,e,m and exact columns) to this CSV file", "", csv_path, csv_path,
                                sizeof(csv_path), &has_csv));
+  PetscCall(PetscOptionsString("-sph_exact_csv", "Write the exact solution at the final time on a fine grid to this CSV file", "", exact_path, exact_path,
+                               sizeof(exact_path), &has_exact_csv));
+  PetscCall(PetscOptionsString("-sph_output", "HDF5 time series FILE.h5 (with the XDMF index FILE.xmf); every snapshot is a checkpoint", "", h5_path,
+                               h5_path, sizeof(h5_path), &has_h5));
+  PetscCall(PetscOptionsInt("-sph_output_every", "Write a snapshot every N steps", "", run.output_every, &run.output_every, nullptr));
+  PetscCall(PetscOptionsReal("-sph_output_dt", "Write a snapshot at every multiple of DT (the integrator stops there exactly)", "", output_dt, &output_dt, nullptr));
+  PetscCall(PetscOptionsString("-sph_restart", "Continue from snapshot K of FILE.h5 (FILE.h5[:K], 0-based; default the last)", "", restart_arg, restart_arg,
+                               sizeof(restart_arg), &has_restart));
+  PetscCall(PetscOptionsBool("-sph_monitor_conservation", "Print mass, momentum and energy change since the start after every step", "", monitor_conservation,
+                             &monitor_conservation, nullptr));
+  PetscCall(PetscOptionsBool("-sph_progress", "Progress line (default: on a terminal, for runs longer than 2 s)", "", progress, &progress, &progress_set));
   PetscOptionsEnd();
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_max_time", &set));
   PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -ts_max_time (the final time)");
-  if (has_csv) PetscCheck(CsvPathWritable(csv_path), comm, PETSC_ERR_FILE_OPEN, "Cannot write the output file %s (checked before the run)", csv_path);
+  PetscCheck(run.output_every >= 0 && output_dt >= 0, comm, PETSC_ERR_USER_INPUT, "-sph_output_every and -sph_output_dt must not be negative");
+  PetscCheck(has_h5 || (!run.output_every && output_dt == 0), comm, PETSC_ERR_USER_INPUT, "-sph_output_every/-sph_output_dt need -sph_output FILE.h5");
+  for (const char *path : {has_csv ? csv_path : nullptr, has_exact_csv ? exact_path : nullptr})
+    if (path) PetscCheck(CsvPathWritable(path), comm, PETSC_ERR_FILE_OPEN, "Cannot write the output file %s (checked before the run)", path);
+  std::string restart_file;
+  PetscInt restart_K = -1;
+  if (has_restart) { // FILE.h5[:K]
+    restart_file = restart_arg;
+    const size_t colon = restart_file.find_last_of(':');
+    if (colon != std::string::npos && restart_file.find('/', colon) == std::string::npos) {
+      char *end;
+      const std::string k = restart_file.substr(colon + 1);
+      restart_K = std::strtol(k.c_str(), &end, 10);
+      PetscCheck(!k.empty() && *end == 0 && restart_K >= 0, comm, PETSC_ERR_USER_INPUT, "-sph_restart FILE.h5[:K] needs a snapshot number K >= 0, got '%s'",
+                 k.c_str());
+      restart_file = restart_file.substr(0, colon);
+    }
+  }
+  const bool append = has_h5 && has_restart && restart_file == h5_path;
+  if (has_h5 && !append) PetscCheck(CsvPathWritable(h5_path), comm, PETSC_ERR_FILE_OPEN, "Cannot write the output file %s (checked before the run)", h5_path);
 
-  // particles and the evolved state
+  // particles and the evolved state (from the scene, or from a snapshot)
   ParticleSet ps;
   PetscCall(SceneCreateParticles(run.scene, &ps));
   SPHContext &sph = run.sph;
@@ -204,8 +285,20 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(VecSetBlockSize(U, NFIELDS));
   PetscCall(PetscObjectSetName((PetscObject)U, "state"));
   PetscCall(SPHStateFromParticles(&sph, ps, U));
+  SnapshotTime restart_at = {0, 0, 0};
+  if (has_restart) {
+    PetscInt index, count;
+    PetscCall(Hdf5ReadSnapshot(comm, restart_file, restart_K, &sph, U, &restart_at, &index, &count));
+    PetscCheck(!append || index == count - 1, comm, PETSC_ERR_USER_INPUT,
+               "Restarting from snapshot %" PetscInt_FMT " of %" PetscInt_FMT " in the output file itself would overwrite later snapshots: give another -sph_output",
+               index, count);
+    PetscCall(PetscPrintf(comm, "csph restart: snapshot %" PetscInt_FMT " of %s, t = %.10g, step %" PetscInt_FMT ", dt %g\n", index, restart_file.c_str(),
+                          (double)restart_at.t, restart_at.step, (double)restart_at.dt));
+  }
   PetscCall(VecDuplicate(U, &run.last_good));
   PetscCall(VecCopy(U, run.last_good));
+  run.last_good_t = restart_at.t;
+  run.last_good_step = restart_at.step;
 
   // time integrator: defaults first, then the command line (TSSetFromOptions), ex9 style
   TS ts;
@@ -224,7 +317,9 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(TSSetFunctionDomainError(ts, DomainCheck));
   PetscReal dt0;
   PetscCall(CsphTSGetStableDt(ts, U, &dt0));
-  PetscCall(TSSetTimeStep(ts, dt0 < PETSC_MAX_REAL ? dt0 : 1e-3));
+  PetscCall(TSSetTime(ts, restart_at.t));
+  PetscCall(TSSetStepNumber(ts, restart_at.step)); // step numbers and -ts_max_steps count from the original start
+  PetscCall(TSSetTimeStep(ts, has_restart ? restart_at.dt : (dt0 < PETSC_MAX_REAL ? dt0 : 1e-3)));
   PetscCall(TSSetFromOptions(ts));
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_adapt_type", &set));
   TSAdapt adapt;
@@ -235,6 +330,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscReal t_final;
   PetscCall(TSGetMaxTime(ts, &t_final));
   PetscCheck(t_final > 0, comm, PETSC_ERR_USER_INPUT, "The final time -ts_max_time must be positive, got %g", (double)t_final);
+  PetscCheck(restart_at.t < t_final, comm, PETSC_ERR_USER_INPUT, "The restart time %g is not before the final time %g", (double)restart_at.t, (double)t_final);
 
   // wall impulse by quadrature (TSRK integrates it with the step's own weights)
   TSType ts_type;
@@ -252,8 +348,9 @@ static PetscErrorCode Run(RunCtx &run) {
   }
 
   // the configuration in one line
+  std::string config;
   {
-    char desc[512];
+    char desc[512], line[1024];
     TSAdaptType adapt_type;
     PetscReal dt;
     PetscCall(SchemeDescribe(&sph.scheme, desc, sizeof(desc)));
@@ -262,23 +359,60 @@ static PetscErrorCode Run(RunCtx &run) {
     std::string method = ts_type;
     if (!std::strcmp(ts_type, TSRK)) { TSRKType rk; PetscCall(TSRKGetType(ts, &rk)); method += std::string("/") + rk; }
     if (!std::strcmp(ts_type, TSSSP)) { TSSSPType sp; PetscCall(TSSSPGetType(ts, &sp)); method += std::string("/") + sp; }
-    PetscCall(PetscPrintf(comm, "csph config: scene=%s n=%" PetscInt_FMT " %s ts=%s adapt=%s dt0=%g t_final=%g version=%s\n", run.scene.name.c_str(), sph.n,
-                          desc, method.c_str(), adapt_type, (double)dt, (double)t_final, CSPH_VERSION));
+    std::snprintf(line, sizeof(line), "scene=%s n=%lld %s ts=%s adapt=%s dt0=%g t_final=%g version=%s", run.scene.name.c_str(), (long long)sph.n, desc,
+                  method.c_str(), adapt_type, (double)dt, (double)t_final, CSPH_VERSION);
+    config = line;
+    PetscCall(PetscPrintf(comm, "csph config: %s\n", line));
   }
 
+  // monitors and output
   Totals tot0, tot1;
   PetscCall(SPHTotals(&sph, U, &tot0));
-  const double wall_start = MPI_Wtime();
-  PetscCall(TSSolve(ts, U));
-  const double wall_s = MPI_Wtime() - wall_start;
+  ConservationMonitor conservation = {&sph, tot0};
+  if (monitor_conservation) PetscCall(TSMonitorSet(ts, MonitorConservation, &conservation, nullptr));
+  ProgressMonitor prog;
+  prog.t_start = restart_at.t;
+  prog.t_final = t_final;
+  prog.terminal = isatty(STDOUT_FILENO);
+  if (progress_set ? progress : prog.terminal) {
+    if (progress_set) prog.delay = 0;
+    PetscCall(TSMonitorSet(ts, MonitorProgress, &prog, nullptr));
+  }
+  Hdf5Output h5;
+  if (has_h5) {
+    PetscCall(h5.Setup(comm, h5_path, &sph, run.scene, config, append));
+    run.h5 = &h5;
+    if (append) run.last_written_step = restart_at.step; // that snapshot is in the file already
+    PetscCall(WriteSnapshot(ts, &run));
+  }
 
-  TSConvergedReason reason;
-  PetscInt steps, rejected;
-  PetscReal t_end;
-  PetscCall(TSGetConvergedReason(ts, &reason));
+  // integrate: one TSSolve per output interval, so that output times are hit exactly
+  const double wall_start = MPI_Wtime();
+  prog.wall_start = wall_start;
+  run.output_s = 0;
+  TSConvergedReason reason = TS_CONVERGED_ITERATING;
+  PetscReal t_now = restart_at.t;
+  PetscInt steps;
+  while (true) {
+    PetscReal t_stop = t_final;
+    if (output_dt > 0) {
+      const PetscReal k = std::floor(t_now / output_dt * (1 + 1e-12)) + 1; // next multiple of DT after t_now
+      t_stop = std::min(t_final, k * output_dt);
+    }
+    PetscCall(TSSetMaxTime(ts, t_stop));
+    PetscCall(TSSolve(ts, U));
+    PetscCall(TSGetConvergedReason(ts, &reason));
+    PetscCall(TSGetSolveTime(ts, &t_now));
+    if (reason < 0 || reason == TS_CONVERGED_ITS || t_stop >= t_final) break; // failed, -ts_max_steps, or done
+    PetscCall(WriteSnapshot(ts, &run)); // its time goes to output_s
+  }
+  const double wall_s = MPI_Wtime() - wall_start - run.output_s;
+  PetscCall(MonitorProgressEnd(&prog));
+
+  PetscInt rejected;
+  PetscReal t_end = t_now;
   PetscCall(TSGetStepNumber(ts, &steps));
   PetscCall(TSGetStepRejections(ts, &rejected));
-  PetscCall(TSGetSolveTime(ts, &t_end));
   if (reason < 0) { // stop cleanly: say what, where and when; keep the last good state
     if (!run.failure[0]) {
       char msg[400];
@@ -287,12 +421,17 @@ static PetscErrorCode Run(RunCtx &run) {
       PetscCall(SPHDiagnose(&sph, U, msg, sizeof(msg), &ok));
       PetscCall(TSGetTimeStep(ts, &dt));
       PetscCall(PetscSNPrintf(run.failure, sizeof(run.failure), "%s (%s) at t = %.10g, dt = %g after %" PetscInt_FMT " rejected steps",
-                              ok ? (run.stage_failure[0] ? run.stage_failure : "the integrator gave up") : msg, TSConvergedReasons[reason], (double)t_end, (double)dt, rejected));
+                              ok ? (run.stage_failure[0] ? run.stage_failure : "the integrator gave up") : msg, TSConvergedReasons[reason], (double)t_end,
+                              (double)dt, rejected));
     }
     std::string saved;
     if (has_csv) {
       saved = std::string(csv_path) + ".lastgood.csv";
       PetscCall(WriteProfiles(comm, saved, run, run.last_good, nullptr));
+    }
+    if (run.h5 && run.last_written_step != run.last_good_step) { // the last good state as the final snapshot
+      PetscCall(run.h5->Write(run.last_good, run.last_good_t, run.last_good_step, run.last_good_dt));
+      saved += (saved.empty() ? "" : " and ") + std::string(h5_path);
     }
     PetscCall(PetscPrintf(comm, "csph error: the run failed: %s. Last good state: t = %.10g%s%s\n", run.failure, (double)run.last_good_t,
                           saved.empty() ? "" : ", written to ", saved.c_str()));
@@ -303,6 +442,7 @@ static PetscErrorCode Run(RunCtx &run) {
     run.failed = true;
     SETERRQ(comm, PETSC_ERR_NOT_CONVERGED, "run failed");
   }
+  PetscCall(WriteSnapshot(ts, &run)); // the final state is always written
 
   // errors against the exact solution and conservation
   Reference ref;
@@ -333,6 +473,7 @@ static PetscErrorCode Run(RunCtx &run) {
                   a_rej_other);
     extra += buf;
   }
+  if (run.h5) extra += " snapshots=" + std::to_string((long long)run.h5->count());
   PetscCall(PetscPrintf(comm,
                         "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "
                         "l1_p=%s l1_e=%s dmass=%.3e dmomentum=%.3e denergy=%.3e t=%.10g solves_acoustic=%lld solves_dukowicz=%lld solves_exact=%lld%s\n",
@@ -341,6 +482,7 @@ static PetscErrorCode Run(RunCtx &run) {
                         (double)denergy, (double)t_end, (long long)sph.solves.acoustic, (long long)sph.solves.dukowicz, (long long)sph.solves.exact,
                         extra.c_str()));
   if (has_csv) PetscCall(WriteProfiles(comm, csv_path, run, U, &ref));
+  if (has_exact_csv && ref.valid_on(-PETSC_MAX_REAL, PETSC_MAX_REAL, nullptr)) PetscCall(WriteExactCsv(comm, exact_path, prof, ref));
 
   PetscCall(TSDestroy(&ts));
   PetscCall(VecDestroy(&U));
