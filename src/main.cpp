@@ -113,6 +113,9 @@ struct RunCtx {
   PetscInt output_every = 0;     // -sph_output_every N (steps)
   PetscInt last_written_step = -1;
   double output_s = 0;           // seconds spent writing inside TSSolve (not counted in wall_s)
+  bool can_retry = false;        // save-and-retry of a step that left the physical states (TSSSP, euler)
+  PetscInt retries = 0, max_retries = 10;
+  PetscReal dt_floor = 0, t_final = 0;
 };
 
 // One snapshot of the TS's current state, unless this step was written already.
@@ -134,28 +137,51 @@ static PetscErrorCode WriteSnapshot(TS ts, RunCtx *run) {
   PetscFunctionReturn(0);
 }
 
-// Post-step: a state that left the physical states stops the run (integrators that cannot
-// reject a step get here with it); otherwise it becomes the last good state.
+// Post-step: a state that left the physical states (integrators that cannot reject a step get
+// here with it) is replaced by the last good state and the step retried with half the size
+// (save-and-retry, for TSSSP and euler under an adaptive controller); when that is impossible or
+// the step falls below the floor, the run stops. Otherwise the state becomes the last good one.
 static PetscErrorCode PostStep(TS ts) {
   RunCtx *run;
   Vec U;
-  PetscReal t;
+  PetscReal t, dt;
   PetscBool ok;
   char msg[400];
   PetscFunctionBeginUser;
   PetscCall(TSGetApplicationContext(ts, &run));
   PetscCall(TSGetSolution(ts, &U));
   PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(SPHDiagnose(&run->sph, U, msg, sizeof(msg), &ok));
   if (!ok) {
-    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "%s at t = %.10g", msg, (double)t));
+    const PetscReal dt_retry = 0.5 * (t - run->last_good_t);
+    if (run->can_retry && ++run->retries <= run->max_retries && dt_retry >= run->dt_floor) {
+      PetscCall(PetscInfo(ts, "Step to t = %g left the physical states (%s): retrying from t = %g with dt = %g\n", (double)t, msg, (double)run->last_good_t,
+                          (double)dt_retry));
+      PetscCall(VecCopy(run->last_good, U));
+      PetscCall(TSSetTime(ts, run->last_good_t));
+      PetscCall(TSSetStepNumber(ts, run->last_good_step));
+      PetscCall(TSSetTimeStep(ts, dt_retry));
+      PetscCall(TSRestartStep(ts));
+      PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_ITERATING)); // TSStep may have declared the final time reached
+      ts->reject++;
+      PetscFunctionReturn(0);
+    }
+    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "%s at t = %.10g%s", msg, (double)t,
+                            run->can_retry ? " (and halving the step did not help)" : ""));
     PetscCall(TSSetConvergedReason(ts, TS_DIVERGED_STEP_REJECTED));
     PetscFunctionReturn(0);
   }
+  if (dt < run->dt_floor && t < run->t_final) {
+    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "the step size collapsed to dt = %g, below the floor %g (-sph_dt_floor) at t = %.10g", (double)dt,
+                            (double)run->dt_floor, (double)t));
+    PetscCall(TSSetConvergedReason(ts, TS_DIVERGED_STEP_REJECTED));
+  }
+  run->retries = 0;
   PetscCall(VecCopy(U, run->last_good));
   run->last_good_t = t;
   PetscCall(TSGetStepNumber(ts, &run->last_good_step));
-  PetscCall(TSGetTimeStep(ts, &run->last_good_dt));
+  run->last_good_dt = dt;
   if (run->output_every > 0 && run->last_good_step % run->output_every == 0) PetscCall(WriteSnapshot(ts, run));
   PetscFunctionReturn(0);
 }
@@ -166,6 +192,8 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
   PetscFunctionBeginUser;
   char msg[400];
   PetscCall(TSGetApplicationContext(ts, &run));
+  *accept = PETSC_TRUE;
+  if (run->can_retry) PetscFunctionReturn(0); // TSSSP/euler: the post-step's save-and-retry handles it
   PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept));
   if (!*accept) PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));
   PetscFunctionReturn(0);
@@ -227,6 +255,7 @@ static PetscErrorCode Run(RunCtx &run) {
   char csv_path[PETSC_MAX_PATH_LEN] = "", exact_path[PETSC_MAX_PATH_LEN] = "", h5_path[PETSC_MAX_PATH_LEN] = "", restart_arg[PETSC_MAX_PATH_LEN] = "";
   PetscBool has_csv, has_exact_csv, has_h5, has_restart, monitor_conservation = PETSC_FALSE, progress = PETSC_FALSE, progress_set, set;
   PetscReal output_dt = 0;
+  PetscBool adapt_error = PETSC_FALSE, dt_floor_set;
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
@@ -250,6 +279,9 @@ static PetscErrorCode Run(RunCtx &run) {
                                sizeof(restart_arg), &has_restart));
   PetscCall(PetscOptionsBool("-sph_monitor_conservation", "Print mass, momentum and energy change since the start after every step", "", monitor_conservation,
                              &monitor_conservation, nullptr));
+  PetscCall(PetscOptionsBool("-sph_adapt_error", "sphcfl: also control the embedded error estimate (-ts_rtol, -ts_atol), never above the CFL bound", "",
+                             adapt_error, &adapt_error, nullptr));
+  PetscCall(PetscOptionsReal("-sph_dt_floor", "Stop when the step falls below this (default 1e-12 of the final time)", "", run.dt_floor, &run.dt_floor, &dt_floor_set));
   PetscCall(PetscOptionsBool("-sph_progress", "Progress line (default: on a terminal, for runs longer than 2 s)", "", progress, &progress, &progress_set));
   PetscOptionsEnd();
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_max_time", &set));
@@ -330,6 +362,27 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscReal t_final;
   PetscCall(TSGetMaxTime(ts, &t_final));
   PetscCheck(t_final > 0, comm, PETSC_ERR_USER_INPUT, "The final time -ts_max_time must be positive, got %g", (double)t_final);
+  run.t_final = t_final;
+  if (!dt_floor_set) run.dt_floor = 1e-12 * t_final;
+  {
+    TSType type;
+    TSAdaptType adapt_type;
+    PetscCall(TSGetType(ts, &type));
+    PetscCall(TSAdaptGetType(adapt, &adapt_type));
+    run.can_retry = (!std::strcmp(type, TSSSP) || !std::strcmp(type, TSEULER)) && std::strcmp(adapt_type, TSADAPTNONE);
+    if (adapt_error) { // needs an embedded pair: TSRK types 2a, 3bs, 5dp, 5bs, 6vr, 7vr, 8vr
+      const PetscReal *bembed = nullptr;
+      if (!std::strcmp(type, TSRK)) PetscCall(TSRKGetTableau(ts, nullptr, nullptr, nullptr, nullptr, &bembed, nullptr, nullptr, nullptr));
+      PetscCheck(bembed && !std::strcmp(adapt_type, TSADAPTSPHCFL), comm, PETSC_ERR_USER_INPUT,
+                 "-sph_adapt_error needs the sphcfl adaptor and a TSRK type with an embedded error estimate (-ts_rk_type 2a, 3bs, 5dp, 5bs, 6vr, 7vr, 8vr)");
+    }
+    // the first step: the bound of the initial state times the method's coefficient (TSSSP)
+    PetscBool dt_given;
+    PetscReal coef;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_dt", &dt_given));
+    PetscCall(CsphTSGetStepCoefficient(ts, &coef));
+    if (!dt_given && !has_restart && dt0 < PETSC_MAX_REAL) PetscCall(TSSetTimeStep(ts, coef * dt0));
+  }
   PetscCheck(restart_at.t < t_final, comm, PETSC_ERR_USER_INPUT, "The restart time %g is not before the final time %g", (double)restart_at.t, (double)t_final);
 
   // wall impulse by quadrature (TSRK integrates it with the step's own weights)

@@ -7,3 +7,6 @@
 
 // Registers "sphcfl" with TSAdaptRegister (idempotent).
 PetscErrorCode CsphTSAdaptRegisterSPHCFL(void);
+// The step-size coefficient of ts's method relative to forward Euler: the SSP coefficient for
+// TSSSP, 1 for every other type (docs/integrators.md).
+PetscErrorCode CsphTSGetStepCoefficient(TS ts, PetscReal *coef);

@@ -51,6 +51,7 @@ struct TS_ARKode {
   PetscReal t_sync = 0, dt_sync = 0;
   PetscBool need_reset = PETSC_TRUE;
   PetscReal dt_fixed = 0; // requested step of fixed-step mode
+  PetscBool cfl_steps = PETSC_FALSE; // fixed-step mode because the table has no embedding: every step at the CFL bound
 
   // set by the callbacks ARKODE calls
   PetscErrorCode callback_ierr = 0;
@@ -228,6 +229,11 @@ PetscErrorCode ARKodeCreateMemory(TS ts) {
   PetscCall(MakeFSALIfNeeded(&ark->B, &ark->fsal_stage_added));
   PetscCall(TSGetAdapt(ts, &adapt));
   PetscCall(WantsAdaptive(ts, ark->B, &ark->adaptive));
+  {
+    PetscBool adapt_none;
+    PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &adapt_none));
+    ark->cfl_steps = (PetscBool)(!ark->adaptive && !adapt_none); // no embedding, but the user did not ask for a fixed step
+  }
 
   ark->comm = PetscObjectComm((PetscObject)ts);
   PetscCheck(SUNContext_Create(&ark->comm, &ark->sunctx) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "SUNContext_Create failed");
@@ -340,7 +346,9 @@ PetscErrorCode TSStep_ARKode(TS ts) {
     if (!ark->adaptive) {
       PetscReal dt_max;
       PetscCall(CsphTSGetStableDt(ts, ts->vec_sol, &dt_max));
-      const PetscReal h = PetscMin(ark->dt_fixed, dt_max);
+      // -ts_adapt_type none: the requested step, never above the bound; a table without an
+      // embedding under any other adaptor: the CFL bound itself, step after step
+      const PetscReal h = ark->cfl_steps && dt_max < PETSC_MAX_REAL ? dt_max : PetscMin(ark->dt_fixed, dt_max);
       PetscCheck(h > 0, PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_OUTOFRANGE, "Fixed step %g is not positive", (double)h);
       PetscCall(ARKodeCheck(ERKStepSetFixedStep(ark->mem, h), "ERKStepSetFixedStep")); // applies to the next step
     }
