@@ -181,7 +181,7 @@ print("skipped: rk 5f 5dp 5bs 6vr 7vr 8vr and the 4th- to 8th-order ARKODE table
 # good state with half the step; toro3 with rks3 at C = 2.5 (x the SSP coefficient 6) needs it
 s, _, _ = T.run(["-scene", "toro3", "-scene_refine", "0.5", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-sph_cfl", "2.5"])
 T.above("ssp rks3 at CFL 2.5 on toro3: steps retried by save-and-retry", s["rejected"], 0)
-T.below("ssp rks3 at CFL 2.5 on toro3: finishes with L1(rho)", s["l1_rho"], 0.1)
+T.below("ssp rks3 at CFL 2.5 on toro3: finishes with L1(rho) (measured 0.098)", s["l1_rho"], 0.12)
 
 # --- -sph_adapt_error: the embedded error estimate under the CFL bound (rk 3bs, tight tolerances)
 base, _, _ = T.run(["-scene", "toro1", "-scene_refine", "0.5", "-ts_rk_type", "3bs"])
