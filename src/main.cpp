@@ -80,6 +80,14 @@ static int PreParse(int argc, char **argv, std::string *scene_file) {
       for (const std::string &s : SceneNames()) std::printf("  %s\n", s.c_str());
       return 2;
     }
+    if (!std::strcmp(argv[k], "-options_file")) { // PETSc would stop with a traceback: say it plainly
+      FILE *fp = k + 1 < argc ? std::fopen(argv[k + 1], "r") : nullptr;
+      if (!fp) {
+        std::fprintf(stderr, "csph error: cannot read the options file %s\n", k + 1 < argc ? argv[k + 1] : "(none given)");
+        return 1;
+      }
+      std::fclose(fp);
+    }
     if (!std::strcmp(argv[k], "-scene")) {
       if (k + 1 >= argc || argv[k + 1][0] == '-') {
         std::fprintf(stderr, "csph error: -scene needs a scene name (-scene_list lists them)\n");
@@ -231,6 +239,31 @@ static std::string Field(bool valid, PetscReal v) {
   return buf;
 }
 
+// Options nobody read (misspelt or unknown) stop the run, naming them; -sph_allow_unused turns
+// that into a warning for scripts that pass extra options. Options PETSc reads only at the end
+// of TSSolve or at PetscFinalize are marked as read first.
+static PetscErrorCode CheckUnusedOptions(MPI_Comm comm) {
+  PetscInt n;
+  char **names, **values;
+  PetscBool allow = PETSC_FALSE, help, flag;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-sph_allow_unused", &allow, nullptr));
+  PetscCall(PetscOptionsHasHelp(nullptr, &help));
+  for (const char *late : {"-ts_view", "-ts_view_solution", "-ts_adapt_view", "-log_view", "-options_left", "-malloc_dump", "-memory_view", "-log_view_memory"})
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, late, &flag));
+  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+  std::string list;
+  for (PetscInt k = 0; k < n; ++k) list += std::string(" -") + names[k];
+  const PetscInt unused = n;
+  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+  if (unused && !help) {
+    PetscCheck(allow, comm, PETSC_ERR_USER_INPUT, "Unknown or unused option(s):%s (misspelt? csph -help lists every option; -sph_allow_unused accepts them)",
+               list.c_str());
+    PetscCall(PetscPrintf(comm, "csph warning: unused option(s):%s\n", list.c_str()));
+  }
+  PetscFunctionReturn(0);
+}
+
 // The exact solution on a fine uniform grid over the particles' extent (-sph_exact_csv).
 static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, const Profiles &prof, const Reference &ref) {
   const int npts = 2001;
@@ -255,7 +288,7 @@ static PetscErrorCode Run(RunCtx &run) {
   char csv_path[PETSC_MAX_PATH_LEN] = "", exact_path[PETSC_MAX_PATH_LEN] = "", h5_path[PETSC_MAX_PATH_LEN] = "", restart_arg[PETSC_MAX_PATH_LEN] = "";
   PetscBool has_csv, has_exact_csv, has_h5, has_restart, monitor_conservation = PETSC_FALSE, progress = PETSC_FALSE, progress_set, set;
   PetscReal output_dt = 0;
-  PetscBool adapt_error = PETSC_FALSE, dt_floor_set;
+  PetscBool adapt_error = PETSC_FALSE, dt_floor_set, allow_unused = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
@@ -282,6 +315,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(PetscOptionsBool("-sph_adapt_error", "sphcfl: also control the embedded error estimate (-ts_rtol, -ts_atol), never above the CFL bound", "",
                              adapt_error, &adapt_error, nullptr));
   PetscCall(PetscOptionsReal("-sph_dt_floor", "Stop when the step falls below this (default 1e-12 of the final time)", "", run.dt_floor, &run.dt_floor, &dt_floor_set));
+  PetscCall(PetscOptionsBool("-sph_allow_unused", "Warn about unknown or unused options instead of stopping", "", allow_unused, &allow_unused, nullptr));
   PetscCall(PetscOptionsBool("-sph_progress", "Progress line (default: on a terminal, for runs longer than 2 s)", "", progress, &progress, &progress_set));
   PetscOptionsEnd();
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ts_max_time", &set));
@@ -399,6 +433,10 @@ static PetscErrorCode Run(RunCtx &run) {
     PetscCall(VecZeroEntries(impulse_vec));
     PetscCall(TSSetSolution(quadts, impulse_vec));
   }
+
+  // every option must have been read by now: a misspelt one is an error before the run starts
+  PetscCall(TSSetUp(ts));
+  PetscCall(CheckUnusedOptions(comm));
 
   // the configuration in one line
   std::string config;

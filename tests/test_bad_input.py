@@ -29,6 +29,9 @@ CASES = [
     ("known-wrong scheme", ["-scene", "paper32", "-sph_weights", "consistent", "-sph_cspm", "all"], "is refused"),
     ("negative CFL", ["-scene", "paper32", "-sph_cfl", "-1"], "-sph_cfl must be positive"),
     ("bad refine", ["-scene", "paper32", "-scene_refine", "0"], "-scene_refine must be positive"),
+    ("misspelt option", ["-scene", "paper32", "-sph_cfll", "0.2"], "Unknown or unused option(s): -sph_cfll"),
+    ("option of another integrator", ["-scene", "paper32", "-ts_type", "rk", "-ts_ssp_type", "rks3"], "unused option(s): -ts_ssp_type"),
+    ("missing options file", ["-options_file", "/nonexistent/scene.opts"], "cannot read the options file /nonexistent/scene.opts"),
 ]
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -42,6 +45,9 @@ with tempfile.TemporaryDirectory() as tmp:
     _, _, proc = T.run(["-scene", "paper32", "-final_csv", os.path.join(tmp, "nodir", "x.csv")], expect_fail=True)
     T.check("unwritable output path: refused before the run", proc.returncode == 1 and "Cannot write the output file" in proc.stderr
             and "csph summary" not in proc.stdout)
+
+    _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-sph_cfll", "0.2", "-sph_allow_unused"], expect_fail=True)
+    T.check("-sph_allow_unused: the misspelt option is a warning, the run goes on", proc.returncode == 0 and "unused option(s): -sph_cfll" in proc.stdout)
 
     # a fixed step above the CFL bound is taken as asked, with one warning that gives the numbers
     _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-ts_adapt_type", "none", "-ts_dt", "5e-5"], expect_fail=True)
