@@ -55,6 +55,15 @@ with tempfile.TemporaryDirectory() as tmp:
             and "dt = 5e-05" in proc.stdout)
 
     # an unstable run: forward Euler with a fixed step far above the CFL bound
+    h5 = os.path.join(tmp, "run.h5")
+    _, _, proc = T.run(["-scene", "paper32", "-ts_type", "rk", "-ts_adapt_type", "none", "-ts_dt", "2e-4", "-final_csv", out, "-sph_output", h5,
+                        "-sph_output_every", "1"], expect_fail=True)
+    import h5py
+    with h5py.File(h5, "r") as f:
+        last_t, rho = float(f["time"][-1][0]), f["rho"][-1]
+    T.check("unstable run with HDF5 output: the last snapshot is the last good state (t = %g), finite and positive" % last_t,
+            proc.returncode == 1 and "Last good state: t = %.10g" % last_t in proc.stdout and (rho > 0).all())
+    os.remove(out + ".lastgood.csv")
     _, _, proc = T.run(["-scene", "paper32", "-ts_type", "euler", "-ts_adapt_type", "none", "-ts_dt", "2e-4", "-final_csv", out], expect_fail=True)
     text = proc.stdout + proc.stderr
     print(text.strip().splitlines()[-1])
