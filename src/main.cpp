@@ -27,7 +27,6 @@ static const char help[] =
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <dirent.h>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -41,31 +40,14 @@ static const char help[] =
 #include "numerics/ts_arkode.hpp"
 #include "scene/reference.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_files.hpp"
 #include "sph/sph.hpp"
 
 using namespace csph;
 
 // ----------------------------------------------------------------------------------------------
 // -scene NAME and -scene_list are read before PetscInitialize: the scene file is PetscInitialize's
-// options file, so the command line overrides it.
-static std::string OptionsDir() {
-  const char *env = std::getenv("CSPH_OPTIONS_DIR");
-  return env && *env ? env : CSPH_SOURCE_DIR "/options";
-}
-
-static std::vector<std::string> SceneNames() {
-  std::vector<std::string> names;
-  if (DIR *d = opendir(OptionsDir().c_str())) {
-    while (dirent *e = readdir(d)) {
-      std::string f = e->d_name;
-      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".opts") == 0) names.push_back(f.substr(0, f.size() - 5));
-    }
-    closedir(d);
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
+// options file, so the command line overrides it (scene/scene_files.hpp).
 // Returns 0 to go on, 1 for an error, 2 for "done" (-scene_list).
 static int PreParse(int argc, char **argv, std::string *scene_file) {
   bool help = false, scene_given = false;
@@ -73,10 +55,10 @@ static int PreParse(int argc, char **argv, std::string *scene_file) {
     help = help || !std::strcmp(argv[k], "-help") || !std::strcmp(argv[k], "--help");
     scene_given = scene_given || !std::strcmp(argv[k], "-scene") || !std::strcmp(argv[k], "-options_file") || !std::strcmp(argv[k], "-scene_regions");
   }
-  if (help && !scene_given) *scene_file = OptionsDir() + "/paper32.opts"; // -help alone lists every option on the default scene
+  if (help && !scene_given) *scene_file = SceneOptionsDir() + "/paper32.opts"; // -help alone lists every option on the default scene
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "-scene_list")) {
-      std::printf("csph scenes in %s:\n", OptionsDir().c_str());
+      std::printf("csph scenes in %s:\n", SceneOptionsDir().c_str());
       for (const std::string &s : SceneNames()) std::printf("  %s\n", s.c_str());
       return 2;
     }
@@ -93,7 +75,7 @@ static int PreParse(int argc, char **argv, std::string *scene_file) {
         std::fprintf(stderr, "csph error: -scene needs a scene name (-scene_list lists them)\n");
         return 1;
       }
-      *scene_file = OptionsDir() + "/" + argv[k + 1] + ".opts";
+      *scene_file = SceneOptionsDir() + "/" + argv[k + 1] + ".opts";
       if (FILE *fp = std::fopen(scene_file->c_str(), "r")) std::fclose(fp);
       else {
         std::fprintf(stderr, "csph error: unknown scene '%s' (no file %s). Scenes:", argv[k + 1], scene_file->c_str());
@@ -237,6 +219,30 @@ static std::string Field(bool valid, PetscReal v) {
   if (!valid) return "na";
   std::snprintf(buf, sizeof(buf), "%.6e", (double)v);
   return buf;
+}
+
+// An option that takes a value but was given none (PETSc would read a list option as its first
+// choice and ignore a number) is an error that names it.
+static PetscErrorCode CheckOptionValues(MPI_Comm comm) {
+  static const char *const valued[] = {"-scene_name", "-scene_regions", "-scene_refine", "-scene_bc_left", "-scene_bc_right", "-scene_acoustic", "-scene_jitter",
+                                       "-scene_l1_range", "-sph_scheme", "-sph_cspm", "-sph_motion", "-sph_weights", "-sph_energy", "-sph_free_surface",
+                                       "-sph_escape", "-sph_riemann", "-sph_riemann_switch", "-sph_riemann_newton", "-sph_reconstruct", "-sph_limiter", "-sph_cfl",
+                                       "-sph_output", "-sph_output_every", "-sph_output_dt", "-sph_restart", "-sph_exact_csv", "-sph_dt_floor", "-final_csv",
+                                       "-ts_max_time", "-ts_dt", "-ts_type", "-ts_rk_type", "-ts_ssp_type", "-ts_adapt_type", "-ts_arkode_erk_table"};
+  char value[PETSC_MAX_PATH_LEN];
+  PetscBool set;
+  PetscFunctionBeginUser;
+  for (const char *name : valued) {
+    PetscCall(PetscOptionsGetString(nullptr, nullptr, name, value, sizeof(value), &set));
+    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", name);
+  }
+  for (PetscInt k = 0; k < 64; ++k) { // -scene_region<k>
+    char name[32];
+    PetscCall(PetscSNPrintf(name, sizeof(name), "-scene_region%" PetscInt_FMT, k));
+    PetscCall(PetscOptionsGetString(nullptr, nullptr, name, value, sizeof(value), &set));
+    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", name);
+  }
+  PetscFunctionReturn(0);
 }
 
 // Options nobody read (misspelt or unknown) stop the run, naming them; -sph_allow_unused turns
@@ -437,6 +443,7 @@ static PetscErrorCode Run(RunCtx &run) {
   // every option must have been read by now: a misspelt one is an error before the run starts
   PetscCall(TSSetUp(ts));
   PetscCall(CheckUnusedOptions(comm));
+  PetscCall(CheckOptionValues(comm)); // after the unused check: reading an option marks it used
 
   // the configuration in one line
   std::string config;

@@ -25,9 +25,18 @@ csph_scene_test(noh           --expect l1_rho<0.029 ${CONSERVED})
 csph_scene_test(acoustic      --expect l1_rho<6.3e-6 ${CONSERVED})
 
 # Claims of docs/method.md, each a Python test script printing its numbers.
-foreach(script plateau free_surface convergence conservation bad_input integrators output)
+foreach(script plateau free_surface convergence conservation bad_input integrators output accuracy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
     add_test(NAME claim.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
     set_tests_properties(claim.${script} PROPERTIES ENVIRONMENT "CSPH=$<TARGET_FILE:csph>")
   endif()
+endforeach()
+
+# Stress suite (docs/stability.md): every tests/stress/test_*.py is the CTest test stress.<name>.
+file(GLOB CSPH_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/test_*.py)
+foreach(script ${CSPH_STRESS_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  add_test(NAME stress.${name} COMMAND /usr/bin/python3 ${script})
+  set_tests_properties(stress.${name} PROPERTIES ENVIRONMENT "CSPH=$<TARGET_FILE:csph>" LABELS stress)
 endforeach()

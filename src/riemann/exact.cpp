@@ -133,13 +133,14 @@ StarSolution solve_star(const Side &L, const Side &R) {
       const double gL = std::sqrt(L.A / (lo + L.B)), gR = std::sqrt(R.A / (lo + R.B));
       const double p_ts = (gL * L.p + gR * R.p - du) / (gL + gR);
       p = std::max(p_ts, lo);
+      if (p_max == 0.0) p = s * s; // two cold states: p_ss is exact (and the guess above is 0/0 when it underflows)
     }
   }
 
-  // Safeguarded Newton iteration (§4.3.2)
-  bool converged = false;
+  // Safeguarded Newton iteration (§4.3.2); two cold states need none
+  bool converged = p_max == 0.0 && F_min < 0.0;
   int it = 0;
-  while (it < kMaxIterations) {
+  while (!converged && it < kMaxIterations) {
     ++it;
     double dF;
     const double Fp = F(p, &dF);

@@ -8,6 +8,9 @@
 
 namespace csph {
 
+// 4 n state entries must fit a PetscInt (32-bit in Debian's PETSc)
+static const double kMaxParticles = 5e8;
+
 const char *const BCTypes[] = {"free", "wall", "transmissive", "periodic", "BCType", "BC_", nullptr};
 
 PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
@@ -25,8 +28,8 @@ PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
   scene->regions.clear();
   for (PetscInt k = 0; k < nregions; ++k) {
     char key[64], text[256];
-    PetscReal v[7];
-    PetscInt nv = 7;
+    PetscReal v[8];
+    PetscInt nv = 8; // room for one more, to refuse it
     PetscCall(PetscSNPrintf(key, sizeof(key), "-scene_region%" PetscInt_FMT, k));
     PetscCall(PetscSNPrintf(text, sizeof(text), "Region %" PetscInt_FMT ": x0,x1,n,rho,u,p,gamma", k));
     PetscCall(PetscOptionsRealArray(key, text, "", v, &nv, &set));
@@ -36,7 +39,10 @@ PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
     Region r;
     r.x0 = v[0]; r.x1 = v[1]; r.rho = v[3]; r.u = v[4]; r.p = v[5]; r.gamma = v[6];
     PetscCheck(v[2] >= 1 && v[2] == std::floor(v[2]), comm, PETSC_ERR_USER_INPUT, "%s: n must be a whole number >= 1, got %g", key, (double)v[2]);
-    r.n = (PetscInt)std::max(1.0, std::round(v[2] * scene->refine));
+    const double n_refined = std::max(1.0, std::round(v[2] * scene->refine));
+    PetscCheck(n_refined <= kMaxParticles, comm, PETSC_ERR_USER_INPUT, "%s: %g particles (after -scene_refine %g) is more than csph can index (%g)", key,
+               n_refined, (double)scene->refine, kMaxParticles);
+    r.n = (PetscInt)n_refined;
     PetscCheck(r.x1 > r.x0, comm, PETSC_ERR_USER_INPUT, "%s: needs x1 > x0, got x0 = %g, x1 = %g", key, (double)r.x0, (double)r.x1);
     PetscCheck(r.rho > 0, comm, PETSC_ERR_USER_INPUT, "%s: density must be positive, got rho = %g", key, (double)r.rho);
     PetscCheck(r.p >= 0, comm, PETSC_ERR_USER_INPUT, "%s: pressure must be >= 0 (0 is a legal cold state), got p = %g", key, (double)r.p);
@@ -52,6 +58,8 @@ PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
     }
     scene->regions.push_back(r);
   }
+  PetscCheck(scene->particle_count() <= kMaxParticles, comm, PETSC_ERR_USER_INPUT, "The scene has %g particles, more than csph can index (%g)",
+             (double)scene->particle_count(), kMaxParticles);
   PetscEnum bc = (PetscEnum)scene->bc_left;
   PetscCall(PetscOptionsEnum("-scene_bc_left", "Left boundary", "", BCTypes, bc, &bc, &set));
   PetscCheck(set, comm, PETSC_ERR_USER_INPUT, "Missing scene key -scene_bc_left (free|wall|transmissive|periodic)");

@@ -53,14 +53,14 @@ PetscErrorCode SPHDiagnose(const SPHContext *sph, Vec U, char *msg, size_t len, 
   *ok = PETSC_TRUE;
   if (msg && len) msg[0] = 0;
   PetscCall(VecGetArrayRead(U, &u));
+  for (PetscInt i = 0; i < sph->n && *ok; ++i) // non-finite values first: they would also look like crossings
+    for (int q = 0; q < NFIELDS && *ok; ++q)
+      if (!std::isfinite(u[NFIELDS * i + q])) {
+        *ok = PETSC_FALSE;
+        if (msg) PetscCall(PetscSNPrintf(msg, len, "non-finite %s (%g) at particle %" PetscInt_FMT, names[q], (double)u[NFIELDS * i + q], i));
+      }
   for (PetscInt i = 0; i < sph->n && *ok; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
-    for (int q = 0; q < NFIELDS && *ok; ++q)
-      if (!std::isfinite(s[q])) {
-        *ok = PETSC_FALSE;
-        if (msg) PetscCall(PetscSNPrintf(msg, len, "non-finite %s (%g) at particle %" PetscInt_FMT, names[q], (double)s[q], i));
-      }
-    if (!*ok) break;
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     const PetscReal e_tol = 1e-13 * (total ? std::fabs(s[SW]) + 0.5 * s[SU] * s[SU] : 0.0); // round-off of E - u^2/2
     if (!(s[SRHO] > 0)) {

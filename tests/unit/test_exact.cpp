@@ -415,5 +415,13 @@ int main() {
     truth("sweep: exact_pair identical to exact_riemann_solve", pair_bad == 0);
   }
 
+  // two cold neighbours approaching at a vanishing speed (fuzz finding: p_ss underflows to 0)
+  {
+    const csph::PairState L = {158.46, 5.25e-283, 0.0, 0.0, 3.0}, R = {158.46, 0.0, 0.0, 0.0, 3.0};
+    const csph::PairStar s = csph::exact_pair(L, R);
+    truth("cold pair with du = -5e-283: finite p* >= 0 and u* between the velocities",
+          std::isfinite(s.p_star) && s.p_star >= 0 && std::isfinite(s.u_star) && s.u_star >= 0 && s.u_star <= 5.25e-283);
+  }
+
   return csph_test::finish();
 }

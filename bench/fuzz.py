@@ -1,0 +1,244 @@
+#!/usr/bin/python3
+"""Fuzz csph with random valid and invalid scenes (fixed count and seed; every run under a timeout).
+
+Valid scenes: 1-4 contiguous regions (n 1-60, rho 1e-3..1e3, |u| <= 20, p = 0 or 1e-8..1e4,
+gamma 1.05..5), random ends (free, wall, transmissive, periodic on both), a final time of 0.02-1
+times the fastest signal's crossing time, and random scheme, Riemann solver, integrator, CFL,
+energy form, jitter, refine and acoustic options. Invalid scenes: a valid scene with one key broken
+(non-positive, non-finite, missing, malformed, out of order, out of range).
+
+Each run is classified:
+  ok            exit 0, finite final CSV with rho > 0, e >= 0, particle order (valid input)
+  stopped       exit 1 with a 'csph error' diagnosis on valid input (the physics left the scheme's reach)
+  refused       exit 1 with a 'csph error' line on invalid input (as it should)
+  CRASH         exit code other than 0/1, or a signal
+  HANG          no exit within the timeout
+  SILENT_NAN    exit 0 with non-finite values in the final CSV
+  SILENT_BAD    exit 0 with rho <= 0, e < 0 or particles out of order in the final CSV
+  ACCEPTED_BAD  exit 0 on invalid input (the broken key was not refused)
+  UNCLEAR       exit 1 without a 'csph error' line, or a failed run without a last-good CSV
+Writes bench/results/fuzz.csv (one row per run, with the command) and prints a summary; the exit
+code is the number of CRASH/HANG/SILENT_* runs.
+Usage: bench/fuzz.py [--count N] [--seed S] [--timeout T] [--csph PATH] [--out CSV]"""
+import argparse
+import csv
+import math
+import os
+import random
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BAD = ("CRASH", "HANG", "SILENT_NAN", "SILENT_BAD")
+
+
+def fmt(v):
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def random_scene(rng):
+    """A valid scene as (keys dict, extra options list, regions)."""
+    nreg = rng.randint(1, 4)
+    x = rng.choice([0.0, -1.0, 0.3])
+    regions = []
+    for _ in range(nreg):
+        length = 10 ** rng.uniform(-2, 0.5)
+        rho = 10 ** rng.uniform(-3, 3)
+        u = rng.choice([0.0, rng.uniform(-20, 20), rng.uniform(-2, 2)])
+        p = 0.0 if rng.random() < 0.1 else 10 ** rng.uniform(-8, 4)
+        gamma = rng.choice([1.4, 5 / 3, 3.0, rng.uniform(1.05, 5)])
+        n = rng.randint(1, 60)
+        regions.append([x, x + length, n, rho, u, p, gamma])
+        x += length
+    if rng.random() < 0.3:
+        bcl = bcr = "periodic"
+    else:
+        bcl, bcr = rng.choice(["free", "wall", "transmissive"]), rng.choice(["free", "wall", "transmissive"])
+    # final time: a fraction of the time the fastest signal needs to cross the smallest region
+    speed = max(abs(r[4]) + math.sqrt(r[6] * r[5] / r[3]) for r in regions) + 1e-12
+    shortest = min(r[1] - r[0] for r in regions)
+    t = rng.uniform(0.02, 1.0) * shortest / speed
+    keys = {"-scene_name": "fuzz", "-scene_regions": str(nreg), "-scene_bc_left": bcl, "-scene_bc_right": bcr, "-ts_max_time": fmt(t)}
+    for k, r in enumerate(regions):
+        keys["-scene_region%d" % k] = ",".join(fmt(v) for v in r)
+    extra = []
+    if rng.random() < 0.4:
+        extra += ["-sph_scheme", rng.choice(["consistent", "paper", "contact"])]
+    if rng.random() < 0.4:
+        extra += ["-sph_riemann", rng.choice(["auto", "acoustic", "dukowicz", "exact"])]
+    r = rng.random()
+    if r < 0.15:
+        extra += ["-ts_type", "euler"]
+    elif r < 0.3:
+        extra += ["-ts_type", "ssp", "-ts_ssp_type", rng.choice(["rks2", "rks3", "rk104"])]
+    elif r < 0.45:
+        extra += ["-ts_rk_type", rng.choice(["3bs", "4", "5dp", "2a", "1fe"])]
+    elif r < 0.5:
+        extra += ["-ts_type", "arkode"]
+    if rng.random() < 0.3:
+        extra += ["-sph_cfl", fmt(round(rng.uniform(0.05, 1.0), 3))]
+    if rng.random() < 0.2:
+        extra += ["-sph_energy", rng.choice(["internal", "total"])]
+    if rng.random() < 0.15:
+        extra += ["-sph_motion", rng.choice(["particle", "contact"])]
+    if rng.random() < 0.15:
+        extra += ["-sph_free_surface", rng.choice(["partner", "none"]), "-sph_escape", rng.choice(["dukowicz", "exact"])]
+    if rng.random() < 0.2:
+        extra += ["-scene_jitter", "%s,%d" % (fmt(round(rng.uniform(0, 0.45), 3)), rng.randint(0, 99))]
+    if rng.random() < 0.15:
+        extra += ["-scene_refine", fmt(round(rng.uniform(0.1, 3), 3))]
+    if nreg == 1 and regions[0][5] > 0 and rng.random() < 0.3:
+        extra += ["-scene_acoustic", "%s,%s" % (fmt(10 ** rng.uniform(-6, -1)), fmt(regions[0][1] - regions[0][0]))]
+    return keys, extra, regions
+
+
+def break_scene(rng, keys, extra, regions):
+    """One key of a valid scene broken; returns (keys, extra, what)."""
+    keys = dict(keys)
+    extra = list(extra)
+    k = rng.randrange(len(regions))
+    reg = [fmt(v) for v in regions[k]]
+    choice = rng.randrange(17)
+    if choice == 0:
+        reg[3] = rng.choice(["0", "-1", "-1e-300", "nan", "-inf", "inf"]); what = "rho %s" % reg[3]
+    elif choice == 1:
+        reg[5] = rng.choice(["-1e-12", "-5", "nan", "inf"]); what = "p %s" % reg[5]
+    elif choice == 2:
+        reg[6] = rng.choice(["1", "0.5", "-1.4", "nan", "inf"]); what = "gamma %s" % reg[6]
+    elif choice == 3:
+        reg[2] = rng.choice(["0", "-3", "2.5", "1e12", "nan"]); what = "n %s" % reg[2]
+    elif choice == 4:
+        reg[1] = reg[0]; what = "x1 = x0"
+    elif choice == 5:
+        reg[0], reg[1] = reg[1], reg[0]; what = "x0 > x1"
+    elif choice == 6:
+        reg = reg[:rng.randint(0, 6)]; what = "%d region values" % len(reg)
+    elif choice == 7:
+        reg[rng.randrange(7)] = rng.choice(["abc", "", "1,2", "0x", "1e", "--"]); what = "malformed value"
+    elif choice == 8:
+        if len(regions) > 1 and k > 0:
+            reg[0] = fmt(regions[k][0] + 0.5 * (regions[k][1] - regions[k][0])); what = "gap before region %d" % k
+        else:
+            reg[1] = fmt(regions[k][1] + 1.0); what = "region overlaps" if len(regions) > 1 else "region longer (still valid)"
+    elif choice == 9:
+        keys["-ts_max_time"] = rng.choice(["0", "-1", "nan", "inf", "abc"]); what = "ts_max_time %s" % keys["-ts_max_time"]
+    elif choice == 10:
+        keys["-scene_regions"] = rng.choice(["0", "-1", str(len(regions) + 1), "1.5", "abc"]); what = "scene_regions %s" % keys["-scene_regions"]
+    elif choice == 11:
+        del keys["-scene_region%d" % k]; what = "missing region %d" % k
+    elif choice == 12:
+        keys[rng.choice(["-scene_bc_left", "-scene_bc_right"])] = rng.choice(["periodic", "sticky", "", "vacuum"]); what = "bad boundary"
+    elif choice == 13:
+        extra += ["-sph_cfl", rng.choice(["0", "-0.1", "nan", "inf", "abc"])]; what = "sph_cfl %s" % extra[-1]
+    elif choice == 14:
+        extra += ["-scene_refine", rng.choice(["0", "-1", "nan", "-1e-9", "abc"])]; what = "scene_refine %s" % extra[-1]
+    elif choice == 15:
+        extra += ["-scene_jitter", rng.choice(["0.5,1", "-0.1,1", "0.3", "nan,1", "0.3,abc"])]; what = "scene_jitter %s" % extra[-1]
+    else:
+        extra += [rng.choice(["-sph_riemann", "-sph_scheme", "-sph_weights", "-sph_cspm", "-sph_energy", "-sph_motion"]),
+                  rng.choice(["hllc", "", "PAPER", "1"])]; what = "%s '%s'" % (extra[-2], extra[-1])
+    if choice <= 8:
+        keys["-scene_region%d" % k] = ",".join(reg)
+    return keys, extra, what
+
+
+def command(csph, keys, extra, csv_path):
+    args = [csph]
+    for key, value in keys.items():
+        args += [key, value]
+    return args + extra + ["-final_csv", csv_path]
+
+
+def classify(code, text, csv_path, invalid, periodic):
+    if code is None:
+        return "HANG", "timeout"
+    if code not in (0, 1):
+        return "CRASH", "exit %d%s" % (code, " (signal %d)" % -code if code < 0 else "")
+    lines = [l for l in text.splitlines() if "csph error" in l]
+    if code == 1:
+        if not lines:
+            return "UNCLEAR", "exit 1 without a csph error line"
+        msg = lines[-1][:300]
+        if invalid:
+            return "refused", msg
+        if "run failed" in msg and not os.path.exists(csv_path + ".lastgood.csv"):
+            return "UNCLEAR", "failed run without a last-good CSV: " + msg
+        return "stopped", msg
+    if not os.path.exists(csv_path):
+        return "SILENT_BAD", "exit 0 without the final CSV"
+    with open(csv_path) as f:
+        rows = list(csv.reader(f))
+    head = rows[0]
+    col = {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(head) if name in ("x", "rho", "u", "p", "e")}
+    if len(rows) < 2:
+        return "SILENT_BAD", "exit 0 with no particles in the final CSV"
+    if not all(math.isfinite(v) for vals in col.values() for v in vals):
+        return "SILENT_NAN", "non-finite values in the final CSV"
+    # e = E - u^2/2 may be negative by the round-off of that difference (csph's own check allows 1e-13)
+    e_bad = [e for e, u in zip(col["e"], col["u"]) if e < -1e-13 * (abs(e) + 0.5 * u * u)]
+    if min(col["rho"]) <= 0 or e_bad:
+        return "SILENT_BAD", "rho min %g, e min %g" % (min(col["rho"]), min(col["e"]))
+    x = col["x"]
+    drops = sum(1 for a, b in zip(x, x[1:]) if not b > a)
+    # periodic x is wrapped into the domain: a cyclic order with at most one wrap
+    if drops > 1 or (drops == 1 and not (periodic and x[-1] < x[0])):
+        return "SILENT_BAD", "particle order broken (%d descents)" % drops
+    if invalid:
+        return "ACCEPTED_BAD", "exit 0"
+    summary = [l for l in text.splitlines() if l.startswith("csph summary")]
+    return "ok", summary[-1][:200] if summary else ""
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--count", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--timeout", type=float, default=30.0)
+    ap.add_argument("--invalid-fraction", type=float, default=0.35)
+    ap.add_argument("--csph", default=os.environ.get("CSPH", os.path.join(ROOT, "build", "csph")))
+    ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "fuzz.csv"))
+    a = ap.parse_args()
+    rng = random.Random(a.seed)
+    rows, counts = [], {}
+    start = time.time()
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(a.count):
+            keys, extra, regions = random_scene(rng)
+            invalid = rng.random() < a.invalid_fraction
+            what = ""
+            if invalid:
+                keys, extra, what = break_scene(rng, keys, extra, regions)
+                if what == "region longer (still valid)":
+                    invalid = False
+            csv_path = os.path.join(tmp, "run%d.csv" % i)
+            cmd = command(a.csph, keys, extra, csv_path)
+            t0 = time.time()
+            try:
+                proc = subprocess.run(cmd, capture_output=True, text=True, timeout=a.timeout)
+                code, text = proc.returncode, proc.stdout + proc.stderr
+            except subprocess.TimeoutExpired:
+                code, text = None, ""
+            wall = time.time() - t0
+            outcome, detail = classify(code, text, csv_path, invalid, keys.get("-scene_bc_left") == "periodic")
+            counts[outcome] = counts.get(outcome, 0) + 1
+            shown = " ".join(shlex.quote(c) for c in cmd[1:-2])  # without the binary and -final_csv
+            rows.append({"run": i, "input": "invalid: " + what if invalid else "valid", "outcome": outcome, "exit": code,
+                         "wall_s": "%.3f" % wall, "detail": detail.replace("\n", " "), "command": "csph " + shown})
+            if outcome in BAD or outcome in ("UNCLEAR", "ACCEPTED_BAD"):
+                print("%4d %-12s %s: %s\n     csph %s" % (i, outcome, rows[-1]["input"], detail, shown), flush=True)
+    os.makedirs(os.path.dirname(a.out), exist_ok=True)
+    with open(a.out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print("fuzz: %d runs, seed %d, timeout %g s, %.0f s: %s" % (a.count, a.seed, a.timeout, time.time() - start,
+                                                                 ", ".join("%s %d" % kv for kv in sorted(counts.items()))))
+    print("results: %s" % a.out)
+    sys.exit(sum(counts.get(k, 0) for k in BAD))
+
+
+if __name__ == "__main__":
+    main()
