@@ -572,6 +572,8 @@ static PetscErrorCode Run(RunCtx &run) {
     extra += buf;
   }
   if (run.h5) extra += " snapshots=" + std::to_string((long long)run.h5->count());
+  extra = " solves_trrs=" + std::to_string((long long)sph.solves.trrs) + " solves_newton=" + std::to_string((long long)sph.solves.newton) +
+          " reconstruct_fallbacks=" + std::to_string((long long)sph.reconstruct_fallbacks) + extra;
   PetscCall(PetscPrintf(comm,
                         "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "
                         "l1_p=%s l1_e=%s dmass=%.3e dmomentum=%.3e denergy=%.3e t=%.10g solves_acoustic=%lld solves_dukowicz=%lld solves_exact=%lld%s\n",

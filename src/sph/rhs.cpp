@@ -5,6 +5,7 @@
 #include "physics/kernel.hpp"
 #include "riemann/dukowicz.hpp"
 #include "riemann/solvers.hpp"
+#include "sph/reconstruct.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
 
@@ -15,17 +16,26 @@ namespace csph {
 // W_x,ji = -W'. Accumulated per particle, with V_j = D_j:
 //   B = sum V_j (x_j - x_i) W_x, S = sum V_j W_x, Rrho = sum V_j (v* - v_i) W_x,
 //   P = sum V_j p* W_x, Re = sum V_j p* (v* - v_i) W_x, RE = sum V_j p* v* W_x.
-template <RiemannType T, bool Consistent> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
+// Muscl: the pair states are the reconstructed contact states of reconstruct.hpp (consistent scheme:
+// every pair is a nearest-neighbour pair), else the particles' own states.
+template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
   const PetscReal sw = sph->scheme.riemann_switch;
+  const PetscInt newton = sph->scheme.riemann_newton;
   SolveCounts counts;
+  PetscInt64 fallbacks = 0;
   for (const Pair &pr : sph->pairs) {
     const PetscInt i = pr.i, j = pr.j;
     const PetscReal v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
-    const PairState L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
-    const PairState R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
-    const PairStar star = SolvePair<T>(L, R, sw, counts);
+    PairState L, R;
+    if (Muscl) {
+      if (!SPHReconstructedPair(sph, u, i, j, &L, &R)) ++fallbacks;
+    } else {
+      L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
+      R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
+    }
+    const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
     // W'(r_ij, h_ij), or the consistent weight -1/(2 D_i D_j) that makes 2 V_i V_j |W'| = 1 (§k)
     const PetscReal dW = Consistent ? -0.5 / (D[i] * D[j]) : kernel_dw(pr.r, 0.5 * (D[i] + D[j]));
@@ -50,15 +60,29 @@ template <RiemannType T, bool Consistent> static void PairLoop(SPHContext *sph, 
   sph->solves.acoustic += counts.acoustic;
   sph->solves.dukowicz += counts.dukowicz;
   sph->solves.exact += counts.exact;
+  sph->solves.trrs += counts.trrs;
+  sph->solves.newton += counts.newton;
+  sph->reconstruct_fallbacks += fallbacks;
+}
+
+template <RiemannType T> static void PairLoopFor(SPHContext *sph, const PetscScalar *u) {
+  if (sph->scheme.weights == WEIGHTS_CONSISTENT) {
+    if (sph->scheme.reconstruct == RECONSTRUCT_MUSCL) PairLoop<T, true, true>(sph, u);
+    else PairLoop<T, true, false>(sph, u);
+  } else {
+    PairLoop<T, false, false>(sph, u); // muscl with kernel weights is refused in SchemeSetFromOptions
+  }
 }
 
 static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const PairState &R, SolveCounts &n) {
   const PetscReal sw = sph->scheme.riemann_switch;
+  const PetscInt nw = sph->scheme.riemann_newton;
   switch (sph->scheme.riemann) {
-  case RIEMANN_ACOUSTIC: return SolvePair<RIEMANN_ACOUSTIC>(L, R, sw, n);
-  case RIEMANN_DUKOWICZ: return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n);
-  case RIEMANN_EXACT: return SolvePair<RIEMANN_EXACT>(L, R, sw, n);
-  default: return SolvePair<RIEMANN_AUTO>(L, R, sw, n);
+  case RIEMANN_ACOUSTIC: return SolvePair<RIEMANN_ACOUSTIC>(L, R, sw, n, nw);
+  case RIEMANN_DUKOWICZ: return SolvePair<RIEMANN_DUKOWICZ>(L, R, sw, n, nw);
+  case RIEMANN_EXACT: return SolvePair<RIEMANN_EXACT>(L, R, sw, n, nw);
+  case RIEMANN_TRRS: return SolvePair<RIEMANN_TRRS>(L, R, sw, n, nw);
+  default: return SolvePair<RIEMANN_AUTO>(L, R, sw, n, nw);
   }
 }
 
@@ -142,12 +166,13 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
 
   PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
-  const bool consistent = sph->scheme.weights == WEIGHTS_CONSISTENT;
+  if (sph->scheme.reconstruct == RECONSTRUCT_MUSCL) SPHReconstruct(sph, u);
   switch (sph->scheme.riemann) {
-  case RIEMANN_ACOUSTIC: consistent ? PairLoop<RIEMANN_ACOUSTIC, true>(sph, u) : PairLoop<RIEMANN_ACOUSTIC, false>(sph, u); break;
-  case RIEMANN_DUKOWICZ: consistent ? PairLoop<RIEMANN_DUKOWICZ, true>(sph, u) : PairLoop<RIEMANN_DUKOWICZ, false>(sph, u); break;
-  case RIEMANN_EXACT: consistent ? PairLoop<RIEMANN_EXACT, true>(sph, u) : PairLoop<RIEMANN_EXACT, false>(sph, u); break;
-  case RIEMANN_AUTO: consistent ? PairLoop<RIEMANN_AUTO, true>(sph, u) : PairLoop<RIEMANN_AUTO, false>(sph, u); break;
+  case RIEMANN_ACOUSTIC: PairLoopFor<RIEMANN_ACOUSTIC>(sph, u); break;
+  case RIEMANN_DUKOWICZ: PairLoopFor<RIEMANN_DUKOWICZ>(sph, u); break;
+  case RIEMANN_EXACT: PairLoopFor<RIEMANN_EXACT>(sph, u); break;
+  case RIEMANN_TRRS: PairLoopFor<RIEMANN_TRRS>(sph, u); break;
+  case RIEMANN_AUTO: PairLoopFor<RIEMANN_AUTO>(sph, u); break;
   }
   BoundaryPartner(sph, u, 0);
   BoundaryPartner(sph, u, 1);

@@ -12,7 +12,9 @@ const char *const WeightsModes[] = {"kernel", "consistent", "WeightsMode", "WEIG
 const char *const EnergyModes[] = {"internal", "total", "EnergyMode", "ENERGY_", nullptr};
 const char *const FreeSurfaceModes[] = {"partner", "none", "FreeSurfaceMode", "FREE_SURFACE_", nullptr};
 const char *const EscapeModes[] = {"dukowicz", "exact", "EscapeMode", "ESCAPE_", nullptr};
-const char *const RiemannTypes[] = {"acoustic", "dukowicz", "exact", "auto", "RiemannType", "RIEMANN_", nullptr};
+const char *const RiemannTypes[] = {"acoustic", "dukowicz", "exact", "trrs", "auto", "RiemannType", "RIEMANN_", nullptr};
+const char *const ReconstructModes[] = {"none", "muscl", "ReconstructMode", "RECONSTRUCT_", nullptr};
+const char *const LimiterTypes[] = {"minmod", "vanleer", "mc", "LimiterType", "LIMITER_", nullptr};
 const char *const SchemePresets[] = {"paper", "contact", "consistent", "SchemePreset", "SCHEME_", nullptr};
 
 static void ApplyPreset(SchemePreset preset, Scheme *s) {
@@ -52,26 +54,45 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
                              (PetscEnum)s->free_surface, (PetscEnum *)&s->free_surface, nullptr));
   PetscCall(PetscOptionsEnum("-sph_escape", "Escape velocity of the vacuum partner: Dukowicz curve or exact 2c/(gamma-1)", "", EscapeModes,
                              (PetscEnum)s->escape, (PetscEnum *)&s->escape, nullptr));
-  PetscCall(PetscOptionsEnum("-sph_riemann", "Pair Riemann solver: acoustic (eqs 1-2), dukowicz (eqs 13-14), exact (Toro), auto", "",
+  PetscCall(PetscOptionsEnum("-sph_riemann", "Pair Riemann solver: acoustic (eqs 1-2), dukowicz (eqs 13-14), exact (Toro), trrs (two-rarefaction), "
+                             "auto (acoustic if weak, TRRS for two rarefactions, Dukowicz elsewhere)", "",
                              RiemannTypes, (PetscEnum)s->riemann, (PetscEnum *)&s->riemann, nullptr));
   PetscCall(PetscOptionsReal("-sph_riemann_switch", "auto: acoustic where the pair strength sigma is below this, Dukowicz elsewhere", "",
                              s->riemann_switch, &s->riemann_switch, nullptr));
+  PetscCall(PetscOptionsInt("-sph_riemann_newton", "auto, dukowicz: Newton corrections (0, 1, 2) of the exact pressure function on "
+                            "shock + rarefaction pairs, started from the Dukowicz value", "", s->riemann_newton, &s->riemann_newton, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_reconstruct", "Pair states: the particles' own states (none, first order) or limited linear extrapolation "
+                             "of rho, u, p to the contact (muscl)", "", ReconstructModes, (PetscEnum)s->reconstruct,
+                             (PetscEnum *)&s->reconstruct, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_limiter", "Slope limiter of -sph_reconstruct muscl", "", LimiterTypes, (PetscEnum)s->limiter,
+                             (PetscEnum *)&s->limiter, nullptr));
+  PetscCall(PetscOptionsReal("-sph_reconstruct_flatten", "muscl: first order in a compression whose pressure ratio over a particle's "
+                             "neighbourhood exceeds this (strong shocks); 0 = never", "", s->reconstruct_flatten, &s->reconstruct_flatten, nullptr));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/(c_i + max_j |v_i - v_j|)", "", s->cfl, &s->cfl, nullptr));
   PetscOptionsEnd();
   PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
              "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
              "their consistency again and gives wrong strong shocks (docs/method.md, method.md §k); use -sph_cspm off or boundary");
   PetscCheck(s->cfl > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl must be positive, got %g", (double)s->cfl);
+  PetscCheck(s->riemann_newton >= 0 && s->riemann_newton <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_riemann_newton must be 0, 1 or 2, got %" PetscInt_FMT,
+             s->riemann_newton);
+  PetscCheck(!(s->reconstruct == RECONSTRUCT_MUSCL && s->weights != WEIGHTS_CONSISTENT), comm, PETSC_ERR_ARG_INCOMP,
+             "-sph_reconstruct muscl needs -sph_weights consistent (nearest-neighbour pairs, mass-coordinate slopes); the kernel-weight "
+             "schemes pair particles beyond their neighbours and have no reconstruction in csph yet (docs/accuracy.md)");
+  PetscCheck(s->reconstruct_flatten == 0 || s->reconstruct_flatten >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-sph_reconstruct_flatten is a pressure ratio: 0 (off) or >= 1, got %g", (double)s->reconstruct_flatten);
   PetscCheck(s->riemann_switch >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_riemann_switch must be >= 0, got %g", (double)s->riemann_switch);
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode SchemeDescribe(const Scheme *s, char *buf, size_t len) {
+  char muscl[64] = "";
   PetscFunctionBeginUser;
-  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g cfl=%g",
+  if (s->reconstruct == RECONSTRUCT_MUSCL) std::snprintf(muscl, sizeof(muscl), " limiter=%s flatten=%g", LimiterTypes[s->limiter], (double)s->reconstruct_flatten);
+  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g",
                 SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy],
                 FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], RiemannTypes[s->riemann], (double)s->riemann_switch,
-                (double)s->cfl);
+                s->riemann_newton, ReconstructModes[s->reconstruct], muscl, (double)s->cfl);
   PetscFunctionReturn(0);
 }
 

@@ -12,7 +12,9 @@ typedef enum { WEIGHTS_KERNEL, WEIGHTS_CONSISTENT } WeightsMode;
 typedef enum { ENERGY_INTERNAL, ENERGY_TOTAL } EnergyMode;
 typedef enum { FREE_SURFACE_PARTNER, FREE_SURFACE_NONE } FreeSurfaceMode;
 typedef enum { ESCAPE_DUKOWICZ, ESCAPE_EXACT } EscapeMode;
-typedef enum { RIEMANN_ACOUSTIC, RIEMANN_DUKOWICZ, RIEMANN_EXACT, RIEMANN_AUTO } RiemannType;
+typedef enum { RIEMANN_ACOUSTIC, RIEMANN_DUKOWICZ, RIEMANN_EXACT, RIEMANN_TRRS, RIEMANN_AUTO } RiemannType;
+typedef enum { RECONSTRUCT_NONE, RECONSTRUCT_MUSCL } ReconstructMode;
+typedef enum { LIMITER_MINMOD, LIMITER_VANLEER, LIMITER_MC } LimiterType;
 typedef enum { SCHEME_PAPER, SCHEME_CONTACT, SCHEME_CONSISTENT } SchemePreset;
 
 extern const char *const CspmModes[];
@@ -22,6 +24,8 @@ extern const char *const EnergyModes[];
 extern const char *const FreeSurfaceModes[];
 extern const char *const EscapeModes[];
 extern const char *const RiemannTypes[];
+extern const char *const ReconstructModes[];
+extern const char *const LimiterTypes[];
 extern const char *const SchemePresets[];
 
 struct Scheme {
@@ -34,6 +38,10 @@ struct Scheme {
   EscapeMode escape = ESCAPE_DUKOWICZ;
   RiemannType riemann = RIEMANN_AUTO;
   PetscReal riemann_switch = 0.1; // sigma below which 'auto' uses the acoustic solver (method.md §j)
+  PetscInt riemann_newton = 0;    // Newton corrections of shock + rarefaction pairs (auto, dukowicz)
+  ReconstructMode reconstruct = RECONSTRUCT_NONE; // pair states: particle states or MUSCL (docs/accuracy.md)
+  LimiterType limiter = LIMITER_MINMOD;
+  PetscReal reconstruct_flatten = 0; // muscl: first order in compressions with p_max/p_min > this over i-1..i+1 (0: never)
   PetscReal cfl = 0.3;            // C, relative to the forward-Euler bound
 };
 

@@ -34,11 +34,13 @@ struct SPHContext {
   std::vector<PetscReal> D, p, c, e;
   std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
   std::vector<PetscReal> vstar_left, vstar_right; // nearest contact velocities (contact motion)
+  std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
   std::vector<Pair> pairs;
 
   // run statistics
   PetscInt64 rhs_evals = 0;
   SolveCounts solves;
+  PetscInt64 reconstruct_fallbacks = 0; // muscl pairs that fell back to first order (rho or p <= 0)
 
   PetscLogEvent ev_rhs = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
 
