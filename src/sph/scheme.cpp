@@ -2,6 +2,7 @@
 // modified contact algorithm, the original contact algorithm, and the consistent Lagrangian variant.
 // References: Xu, Tang & Zhang (2006) §2; Parshikov & Medin (2002); docs/method.md.
 #include "sph/scheme.hpp"
+#include <cmath>
 #include <cstdio>
 
 namespace csph {
@@ -73,7 +74,7 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
   PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
              "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
              "their consistency again and gives wrong strong shocks (docs/method.md, method.md §k); use -sph_cspm off or boundary");
-  PetscCheck(s->cfl > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl must be positive, got %g", (double)s->cfl);
+  PetscCheck(s->cfl > 0 && std::isfinite((double)s->cfl), comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_cfl must be a positive finite number, got %g", (double)s->cfl);
   PetscCheck(s->riemann_newton >= 0 && s->riemann_newton <= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "-sph_riemann_newton must be 0, 1 or 2, got %" PetscInt_FMT,
              s->riemann_newton);
   PetscCheck(!(s->reconstruct == RECONSTRUCT_MUSCL && s->weights != WEIGHTS_CONSISTENT), comm, PETSC_ERR_ARG_INCOMP,
