@@ -21,12 +21,12 @@ namespace csph {
 template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
+  PetscReal *vstar_left = sph->vstar_left.data(), *vstar_right = sph->vstar_right.data();
   const PetscReal sw = sph->scheme.riemann_switch;
   const PetscInt newton = sph->scheme.riemann_newton;
   SolveCounts counts;
   PetscInt64 fallbacks = 0;
-  for (const Pair &pr : sph->pairs) {
-    const PetscInt i = pr.i, j = pr.j;
+  auto pair = [&](PetscInt i, PetscInt j, PetscReal r, bool nearest) {
     const PetscReal v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
     PairState L, R;
     if (Muscl) {
@@ -38,10 +38,10 @@ template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHCo
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
     // W'(r_ij, h_ij), or the consistent weight -1/(2 D_i D_j) that makes 2 V_i V_j |W'| = 1 (§k)
-    const PetscReal dW = Consistent ? -0.5 / (D[i] * D[j]) : kernel_dw(pr.r, 0.5 * (D[i] + D[j]));
+    const PetscReal dW = Consistent ? -0.5 / (D[i] * D[j]) : kernel_dw(r, 0.5 * (D[i] + D[j]));
     const PetscReal w_i = D[j] * dW, w_j = -D[i] * dW; // V_j W_x,ij and V_i W_x,ji
-    B[i] += w_i * pr.r;
-    B[j] -= w_j * pr.r;
+    B[i] += w_i * r;
+    B[j] -= w_j * r;
     S[i] += w_i;
     S[j] += w_j;
     Rrho[i] += w_i * (v_star - v_i);
@@ -52,10 +52,17 @@ template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHCo
     Re[j] += w_j * p_star * (v_star - v_j);
     RE[i] += w_i * p_star * v_star;
     RE[j] += w_j * p_star * v_star;
-    if (pr.nearest) {
-      sph->vstar_right[i] = v_star;
-      sph->vstar_left[j] = v_star;
+    if (nearest) {
+      vstar_right[i] = v_star;
+      vstar_left[j] = v_star;
     }
+  };
+  if (Consistent) { // nearest neighbours by construction: no pair list (SPHFindPairs gives the same pairs)
+    const PetscInt n = sph->n;
+    for (PetscInt i = 0; i + 1 < n; ++i) pair(i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true);
+    if (sph->periodic() && n > 1) pair(n - 1, 0, u[SX] + sph->length() - u[NFIELDS * (n - 1) + SX], true);
+  } else {
+    for (const Pair &pr : sph->pairs) pair(pr.i, pr.j, pr.r, pr.nearest);
   }
   sph->solves.acoustic += counts.acoustic;
   sph->solves.dukowicz += counts.dukowicz;
@@ -160,7 +167,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
 
   PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
   SPHComputeDerived(sph, u);
-  SPHFindPairs(sph, u);
+  if (sph->scheme.weights == WEIGHTS_KERNEL) SPHFindPairs(sph, u); // the consistent weights pair nearest neighbours directly
   for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin(), acc->end(), 0.0);
   for (PetscInt i = 0; i < n; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
   PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));

@@ -15,13 +15,19 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(U, &u));
   SPHComputeDerived(sph, u);
-  SPHFindPairs(sph, u);
   std::vector<PetscReal> &dv_max = sph->Rrho; // work space: largest |v_i - v_j| over i's contacts
   std::fill(dv_max.begin(), dv_max.end(), 0.0);
-  for (const Pair &pr : sph->pairs) {
-    const PetscReal dv = std::fabs(u[NFIELDS * pr.i + SU] - u[NFIELDS * pr.j + SU]);
-    dv_max[pr.i] = std::max(dv_max[pr.i], dv);
-    dv_max[pr.j] = std::max(dv_max[pr.j], dv);
+  auto contact = [&](PetscInt i, PetscInt j) {
+    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]);
+    dv_max[i] = std::max(dv_max[i], dv);
+    dv_max[j] = std::max(dv_max[j], dv);
+  };
+  if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
+    for (PetscInt i = 0; i + 1 < n; ++i) contact(i, i + 1);
+    if (sph->periodic() && n > 1) contact(n - 1, 0);
+  } else {
+    SPHFindPairs(sph, u);
+    for (const Pair &pr : sph->pairs) contact(pr.i, pr.j);
   }
   // boundary partners: the escape velocity relative to v_b (free), the mirror 2|v_b| (wall)
   for (int side = 0; side < 2 && !sph->periodic(); ++side) {
