@@ -29,9 +29,10 @@ n = int(s["n"])
 for name in ("x", "u", "rho", "e", "p", "c", "m", "gamma", "rho_exact", "u_exact", "p_exact", "e_exact"):
     T.check("dataset /%s has shape (6, %d)" % (name, n), f[name].shape[:2] == (6, n) and np.prod(f[name].shape) == 6 * n, str(f[name].shape))
 T.check("dataset /state (the evolved Vec) has shape (6, n, 4)", f["state"].shape == (6, n, 4), str(f["state"].shape))
-T.check("attributes scene, n, options, bc_left, energy", all(k in f.attrs for k in ("scene", "n", "options", "bc_left", "energy"))
-        and f.attrs["scene"].decode() if isinstance(f.attrs["scene"], bytes) else True)
-final = np.genfromtxt(P("none"), delimiter=",") if False else None
+scene_attr = f.attrs.get("scene", b"")
+scene_attr = scene_attr.decode() if isinstance(scene_attr, bytes) else str(scene_attr)
+T.check("attributes scene (= toro1), n, options, bc_left, energy", all(k in f.attrs for k in ("scene", "n", "options", "bc_left", "energy"))
+        and scene_attr == "toro1", scene_attr)
 T.check("final snapshot rho equals the summary's state (finite, positive)", np.all(np.isfinite(f["rho"][-1])) and np.all(f["rho"][-1] > 0))
 xmf = ET.parse(P("a.xmf")).getroot()
 grids = xmf.findall(".//Grid[@GridType='Uniform']")
@@ -66,8 +67,7 @@ for label, extra, tol in (("fixed step", ["-ts_adapt_type", "none", "-ts_dt", "2
 with h5py.File(P("half.h5"), "r") as g:
     K = len(g["time"])
 _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-sph_restart", P("half.h5")], expect_fail=True)
-T.check("restart into another scene is refused with a message", proc.returncode == 1 and "does not match" in proc.stderr + proc.stdout or "particles" in proc.stderr,
-        proc.stderr.strip()[:120])
+T.check("restart into another scene is refused with a message", proc.returncode == 1 and "particles, the scene" in proc.stderr, proc.stderr.strip()[:120])
 _, _, proc = T.run(BASE + ["-scene_region1", "0.5,1,50,0.125,0,0.1,1.67", "-sph_restart", P("half.h5")], expect_fail=True)
 T.check("restart with other gammas is refused, naming gamma", proc.returncode == 1 and "gamma of particle" in proc.stderr, proc.stderr.strip()[:120])
 _, _, proc = T.run(BASE + ["-sph_restart", P("half.h5") + ":%d" % (K + 3)], expect_fail=True)
