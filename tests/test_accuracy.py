@@ -34,13 +34,15 @@ def overshoot(q, ex, window=5, jump_frac=0.05):
 # smooth problem: order close to 2 with reconstruction (the amplitude 1e-6 keeps the nonlinear error
 # of the linear reference, ~A^2, below the discretisation error at refine 4)
 SMOOTH = ["-scene", "acoustic", "-scene_acoustic", "1e-6,1", "-sph_riemann", "acoustic"]
+smooth_l1 = {}
 for limiter, min_order in (("minmod", 1.8), ("vanleer", 1.9)):
-    l1 = [T.run(SMOOTH + MUSCL + ["-sph_limiter", limiter, "-scene_refine", str(r)])[0]["l1_rho"] for r in (1, 2, 4)]
+    l1 = smooth_l1[limiter] = [T.run(SMOOTH + MUSCL + ["-sph_limiter", limiter, "-scene_refine", str(r)])[0]["l1_rho"] for r in (1, 2, 4)]
     for k in range(2):
         T.above("acoustic muscl-%s L1(rho) order refine %d->%d (%.3e -> %.3e)" % (limiter, 2 ** k, 2 ** (k + 1), l1[k], l1[k + 1]),
                 math.log2(l1[k] / l1[k + 1]), min_order)
 l1 = [T.run(SMOOTH + ["-scene_refine", str(r)])[0]["l1_rho"] for r in (1, 2)]
-T.check("acoustic first order for comparison: order %.2f, muscl is better at refine 1" % math.log2(l1[0] / l1[1]), True)
+print("acoustic, first order for comparison: order %.2f" % math.log2(l1[0] / l1[1]))
+T.below("acoustic refine 1: L1(rho) muscl-minmod / first order", smooth_l1["minmod"][0] / l1[0], 1.0)
 
 # toro1: L1(rho) drop per doubling with muscl minmod (measured factors 2.05, 2.04: 1.375e-3, 6.70e-4,
 # 3.28e-4 at refine 1, 2, 4; asserted > 1.9)
