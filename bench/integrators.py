@@ -15,24 +15,10 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
 import csphtest as T  # noqa: E402
 
-# name -> csph options. ARKODE tables without an embedding get -ts_dt 1 so that each step is the
-# CFL bound rather than min(initial step, bound) (docs/integrators.md, note 5).
-INTEGRATORS = {
-    "rk/1fe": ["-ts_type", "rk", "-ts_rk_type", "1fe"],
-    "rk/2a": ["-ts_type", "rk", "-ts_rk_type", "2a"],
-    "rk/3bs": ["-ts_type", "rk", "-ts_rk_type", "3bs"],
-    "rk/4": ["-ts_type", "rk", "-ts_rk_type", "4"],
-    "rk/5dp": ["-ts_type", "rk", "-ts_rk_type", "5dp"],
-    "rk/8vr": ["-ts_type", "rk", "-ts_rk_type", "8vr"],
-    "ssp/rks2": ["-ts_type", "ssp", "-ts_ssp_type", "rks2"],
-    "ssp/rks3": ["-ts_type", "ssp", "-ts_ssp_type", "rks3"],
-    "ssp/rk104": ["-ts_type", "ssp", "-ts_ssp_type", "rk104"],
-    "euler": ["-ts_type", "euler"],
-    "arkode/BS3(2)": ["-ts_type", "arkode"],
-    "arkode/DP5(4)": ["-ts_type", "arkode", "-ts_arkode_erk_table", "ARKODE_DORMAND_PRINCE_7_4_5"],
-    "arkode/SSPRK3": ["-ts_type", "arkode", "-ts_arkode_erk_table", "SSPRK3", "-ts_dt", "1"],
-    "arkode/RK4": ["-ts_type", "arkode", "-ts_arkode_erk_table", "RK4", "-ts_dt", "1"],
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib as B  # noqa: E402
+
+INTEGRATORS = {name: B.INTEGRATORS[name] for name in ['rk/1fe', 'rk/2a', 'rk/3bs', 'rk/4', 'rk/5dp', 'rk/8vr', 'ssp/rks2', 'ssp/rks3', 'ssp/rk104', 'euler', 'arkode/BS3(2)', 'arkode/DP5(4)', 'arkode/SSPRK3', 'arkode/RK4']}
 DEFAULT = "rk/2a,rk/3bs,rk/4,rk/5dp,rk/8vr,ssp/rks2,ssp/rks3,ssp/rk104,euler,arkode/BS3(2),arkode/DP5(4),arkode/SSPRK3,arkode/RK4"
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -77,11 +63,7 @@ if args.plot_only:
     names = list(dict.fromkeys(row["integrator"] for row in rows))
     refines = sorted(set(row["refine"] for row in rows))
 else:
-    with open(out + ".tmp", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(out + ".tmp", out)
+    B.write_csv(out, rows)
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")

@@ -11,6 +11,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
 import csphtest as T  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib as B  # noqa: E402
+
 VARIANTS = {
     "paper": ["-sph_scheme", "paper"],
     "contact": ["-sph_scheme", "contact"],
@@ -44,11 +47,7 @@ for name, opts in VARIANTS.items():
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 out = os.path.join(root, "bench", "results", "scheme_study.csv")
-with open(out + ".tmp", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-    w.writeheader()
-    w.writerows(rows)
-os.replace(out + ".tmp", out)
+B.write_csv(out, rows)
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")

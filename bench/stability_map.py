@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Stability map of the integrators (docs/stability_map.md): for each integrator and scene, the
+"""Stability map of the integrators (docs/stability.md): for each integrator and scene, the
 largest -sph_cfl C (relative to the forward-Euler bound; default step control sphcfl, so every step
 is at the bound C * SSP * forward-Euler bound) at which the run stays stable, found by bisection.
 
@@ -36,27 +36,16 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
 import csphtest as T  # noqa: E402
 
-# name -> csph options. ARKODE tables without an embedding get -ts_dt 1 so that each step is the
-# CFL bound rather than min(initial step, bound) (docs/integrators.md, note 5).
-INTEGRATORS = {
-    "rk/1fe": ["-ts_type", "rk", "-ts_rk_type", "1fe"],
-    "rk/2a": ["-ts_type", "rk", "-ts_rk_type", "2a"],
-    "rk/3": ["-ts_type", "rk", "-ts_rk_type", "3"],
-    "rk/3bs": ["-ts_type", "rk", "-ts_rk_type", "3bs"],
-    "rk/4": ["-ts_type", "rk", "-ts_rk_type", "4"],
-    "rk/5dp": ["-ts_type", "rk", "-ts_rk_type", "5dp"],
-    "ssp/rks2": ["-ts_type", "ssp", "-ts_ssp_type", "rks2"],
-    "ssp/rks3": ["-ts_type", "ssp", "-ts_ssp_type", "rks3"],
-    "ssp/rk104": ["-ts_type", "ssp", "-ts_ssp_type", "rk104"],
-    "euler": ["-ts_type", "euler"],
-    "arkode/BS3(2)": ["-ts_type", "arkode"],
-    "arkode/SSPRK3": ["-ts_type", "arkode", "-ts_arkode_erk_table", "SSPRK3", "-ts_dt", "1"],
-    "arkode/RK4": ["-ts_type", "arkode", "-ts_arkode_erk_table", "RK4", "-ts_dt", "1"],
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib as B  # noqa: E402
+
+INTEGRATORS = {name: B.INTEGRATORS[name] for name in ['rk/1fe', 'rk/2a', 'rk/3', 'rk/3bs', 'rk/4', 'rk/5dp', 'ssp/rks2', 'ssp/rks3', 'ssp/rk104', 'euler', 'arkode/BS3(2)', 'arkode/SSPRK3', 'arkode/RK4']}
+INTEGRATORS.update({
     # the default table with its error control switched off in effect, so that the CFL bound (not
     # rtol = 1e-4) limits the step; -ts_max_steps stops the step-size collapse it can fall into
-    # (docs/stability_map.md) instead of running until the timeout
+    # (docs/stability.md) instead of running until the timeout
     "arkode/BS3(2)-tol1": ["-ts_type", "arkode", "-ts_rtol", "1", "-ts_atol", "1", "-ts_max_steps", "20000"],
-}
+})
 DEFAULT = ",".join(INTEGRATORS)
 FIELDS = ["integrator", "scene", "cfl_max", "l1_at_limit", "l1_at_0.1", "rejected_at_limit",
           "steps_at_limit", "fail_at", "fail_reason", "stable_above_limit",
