@@ -34,6 +34,7 @@ static const char help[] =
 #include "io/csv.hpp"
 #include "io/hdf5_output.hpp"
 #include "io/monitors.hpp"
+#include "io/option_checks.hpp"
 #include "numerics/adapt_sphcfl.hpp"
 #include "numerics/stable_dt.hpp"
 #include "numerics/step_guard.hpp"
@@ -142,8 +143,9 @@ static PetscErrorCode PostStep(TS ts) {
   PetscCall(TSGetSolution(ts, &U));
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCall(SPHDiagnose(&run->sph, U, msg, sizeof(msg), &ok));
+  PetscCall(CsphTSCheckState(ts, t, U, &ok)); // the adaptor has usually checked this state already
   if (!ok) {
+    PetscCall(SPHDiagnose(&run->sph, U, msg, sizeof(msg), &ok)); // what is wrong, and where
     const PetscReal dt_retry = 0.5 * (t - run->last_good_t);
     if (run->can_retry && ++run->retries <= run->max_retries && dt_retry >= run->dt_floor) {
       PetscCall(PetscInfo(ts, "Step to t = %g left the physical states (%s): retrying from t = %g with dt = %g\n", (double)t, msg, (double)run->last_good_t,
@@ -219,55 +221,6 @@ static std::string Field(bool valid, PetscReal v) {
   if (!valid) return "na";
   std::snprintf(buf, sizeof(buf), "%.6e", (double)v);
   return buf;
-}
-
-// An option that takes a value but was given none (PETSc would read a list option as its first
-// choice and ignore a number) is an error that names it.
-static PetscErrorCode CheckOptionValues(MPI_Comm comm) {
-  static const char *const valued[] = {"-scene_name", "-scene_regions", "-scene_refine", "-scene_bc_left", "-scene_bc_right", "-scene_acoustic", "-scene_jitter",
-                                       "-scene_l1_range", "-sph_scheme", "-sph_cspm", "-sph_motion", "-sph_weights", "-sph_energy", "-sph_free_surface",
-                                       "-sph_escape", "-sph_riemann", "-sph_riemann_switch", "-sph_riemann_newton", "-sph_reconstruct", "-sph_limiter", "-sph_cfl",
-                                       "-sph_output", "-sph_output_every", "-sph_output_dt", "-sph_restart", "-sph_exact_csv", "-sph_dt_floor", "-final_csv",
-                                       "-ts_max_time", "-ts_dt", "-ts_type", "-ts_rk_type", "-ts_ssp_type", "-ts_adapt_type", "-ts_arkode_erk_table"};
-  char value[PETSC_MAX_PATH_LEN];
-  PetscBool set;
-  PetscFunctionBeginUser;
-  for (const char *name : valued) {
-    PetscCall(PetscOptionsGetString(nullptr, nullptr, name, value, sizeof(value), &set));
-    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", name);
-  }
-  for (PetscInt k = 0; k < 64; ++k) { // -scene_region<k>
-    char name[32];
-    PetscCall(PetscSNPrintf(name, sizeof(name), "-scene_region%" PetscInt_FMT, k));
-    PetscCall(PetscOptionsGetString(nullptr, nullptr, name, value, sizeof(value), &set));
-    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", name);
-  }
-  PetscFunctionReturn(0);
-}
-
-// Options nobody read (misspelt or unknown) stop the run, naming them; -sph_allow_unused turns
-// that into a warning for scripts that pass extra options. Options PETSc reads only at the end
-// of TSSolve or at PetscFinalize are marked as read first.
-static PetscErrorCode CheckUnusedOptions(MPI_Comm comm) {
-  PetscInt n;
-  char **names, **values;
-  PetscBool allow = PETSC_FALSE, help, flag;
-  PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-sph_allow_unused", &allow, nullptr));
-  PetscCall(PetscOptionsHasHelp(nullptr, &help));
-  for (const char *late : {"-ts_view", "-ts_view_solution", "-ts_adapt_view", "-log_view", "-options_left", "-malloc_dump", "-memory_view", "-log_view_memory"})
-    PetscCall(PetscOptionsHasName(nullptr, nullptr, late, &flag));
-  PetscCall(PetscOptionsLeftGet(nullptr, &n, &names, &values));
-  std::string list;
-  for (PetscInt k = 0; k < n; ++k) list += std::string(" -") + names[k];
-  const PetscInt unused = n;
-  PetscCall(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
-  if (unused && !help) {
-    PetscCheck(allow, comm, PETSC_ERR_USER_INPUT, "Unknown or unused option(s):%s (misspelt? csph -help lists every option; -sph_allow_unused accepts them)",
-               list.c_str());
-    PetscCall(PetscPrintf(comm, "csph warning: unused option(s):%s\n", list.c_str()));
-  }
-  PetscFunctionReturn(0);
 }
 
 // The exact solution on a fine uniform grid over the particles' extent (-sph_exact_csv).
@@ -442,8 +395,8 @@ static PetscErrorCode Run(RunCtx &run) {
 
   // every option must have been read by now: a misspelt one is an error before the run starts
   PetscCall(TSSetUp(ts));
-  PetscCall(CheckUnusedOptions(comm));
-  PetscCall(CheckOptionValues(comm)); // after the unused check: reading an option marks it used
+  PetscCall(CsphCheckUnusedOptions(comm));
+  PetscCall(CsphCheckOptionValues(comm)); // after the unused check: reading an option marks it used
 
   // the configuration in one line
   std::string config;
@@ -472,7 +425,7 @@ static PetscErrorCode Run(RunCtx &run) {
   prog.t_start = restart_at.t;
   prog.t_final = t_final;
   prog.terminal = isatty(STDOUT_FILENO);
-  if (progress_set ? progress : prog.terminal) {
+  if (progress_set ? (bool)progress : prog.terminal) {
     if (progress_set) prog.delay = 0;
     PetscCall(TSMonitorSet(ts, MonitorProgress, &prog, nullptr));
   }

@@ -12,6 +12,9 @@ struct StepHooks {
   PetscObjectId memo_id = -1; // last state asked for (unique object id) and its object state
   PetscObjectState memo_state = -1;
   PetscReal memo_dt = 0;
+  PetscObjectId check_id = -1; // last state checked and its result
+  PetscObjectState check_state = -1;
+  PetscBool check_ok = PETSC_TRUE;
   PetscBool start_set = PETSC_FALSE;
   PetscReal start_dt = 0;
 };
@@ -96,6 +99,7 @@ PetscErrorCode CsphTSSetStateCheck(TS ts, CsphStateCheckFn fn, void *ctx) {
   PetscCall(GetHooks(ts, PETSC_TRUE, &hooks));
   hooks->check = fn;
   hooks->check_ctx = ctx;
+  hooks->check_id = -1;
   PetscFunctionReturn(0);
 }
 
@@ -104,6 +108,16 @@ PetscErrorCode CsphTSCheckState(TS ts, PetscReal t, Vec U, PetscBool *ok) {
   PetscFunctionBeginUser;
   *ok = PETSC_TRUE;
   PetscCall(GetHooks(ts, PETSC_FALSE, &hooks));
-  if (hooks && hooks->check) PetscCall(hooks->check(ts, t, U, ok, hooks->check_ctx));
+  if (!hooks || !hooks->check) PetscFunctionReturn(0);
+  PetscObjectState state;
+  PetscObjectId id;
+  PetscCall(PetscObjectStateGet((PetscObject)U, &state));
+  PetscCall(PetscObjectGetId((PetscObject)U, &id));
+  if (id != hooks->check_id || state != hooks->check_state) {
+    PetscCall(hooks->check(ts, t, U, &hooks->check_ok, hooks->check_ctx));
+    hooks->check_id = id;
+    hooks->check_state = state;
+  }
+  *ok = hooks->check_ok;
   PetscFunctionReturn(0);
 }

@@ -18,5 +18,5 @@ PetscErrorCode CsphTSGetStableDt(TS ts, Vec U, PetscReal *dt_max);
 PetscErrorCode CsphTSSetStepStartBound(TS ts, PetscReal dt_max);
 PetscErrorCode CsphTSGetStepStartBound(TS ts, PetscReal *dt_max, PetscBool *set);
 PetscErrorCode CsphTSSetStateCheck(TS ts, CsphStateCheckFn fn, void *ctx);
-// ok = PETSC_TRUE when no function is attached.
+// ok = PETSC_TRUE when no function is attached. Memoised on the Vec's object state, like the bound.
 PetscErrorCode CsphTSCheckState(TS ts, PetscReal t, Vec U, PetscBool *ok);
