@@ -1,6 +1,7 @@
 """Shared pieces of csph's benchmark scripts: the integrator list and an atomic CSV writer."""
 import csv
 import os
+import sys
 
 # name -> csph options, one entry per integrator the benchmarks compare (docs/integrators.md)
 INTEGRATORS = {
@@ -20,6 +21,13 @@ INTEGRATORS = {
     "arkode/SSPRK3": ["-ts_type", "arkode", "-ts_arkode_erk_table", "SSPRK3"],
     "arkode/RK4": ["-ts_type", "arkode", "-ts_arkode_erk_table", "RK4"],
 }
+
+
+def check_names(names, known):
+    """Exits with a message naming the first of names that is not a key of known."""
+    for name in names:
+        if name not in known:
+            sys.exit("unknown integrator %s; known: %s" % (name, ", ".join(known)))
 
 
 def write_csv(path, rows):

@@ -30,9 +30,7 @@ args = ap.parse_args()
 scenes = args.scenes.split(",")
 refines = [float(r) for r in args.refine.split(",")]
 names = args.integrators.split(",")
-for name in names:
-    if name not in INTEGRATORS:
-        sys.exit("unknown integrator %s; known: %s" % (name, ", ".join(INTEGRATORS)))
+B.check_names(names, INTEGRATORS)
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 out = os.path.join(root, "bench", "results", "integrators.csv")

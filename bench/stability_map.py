@@ -66,9 +66,7 @@ ap.add_argument("--update", action="store_true", help="keep the other rows of th
 args = ap.parse_args()
 scenes = args.scenes.split(",")
 names = args.integrators.split(",")
-for name in names:
-    if name not in INTEGRATORS:
-        sys.exit("unknown integrator %s; known: %s" % (name, ", ".join(INTEGRATORS)))
+B.check_names(names, INTEGRATORS)
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 out = os.path.join(root, "bench", "results", "stability_map.csv")

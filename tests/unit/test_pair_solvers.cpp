@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include "check.hpp"
+#include "pair_test_util.hpp"
 #include "physics/eos.hpp"
 #include "riemann/solvers.hpp"
 
@@ -11,8 +12,8 @@ using csph_test::near;
 using csph_test::rel;
 using csph_test::truth;
 
-static PairState Gas(double rho, double u, double p, double gamma) { return {rho, u, p, eos_sound_speed(gamma, rho, p), gamma}; }
-static double RelErrP(const PairStar &a, const PairStar &ex) { return std::fabs(a.p_star - ex.p_star) / ex.p_star; }
+using csph_test::Gas;
+static double RelErrP(const PairStar &a, const PairStar &ex) { return csph_test::ErrP(a, ex); }
 
 int main() {
   const double g = 1.4, p0 = 1.0 / g; // rho = 1, c = 1

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 #include "check.hpp"
+#include "pair_test_util.hpp"
 #include "physics/eos.hpp"
 #include "riemann/solvers.hpp"
 
@@ -14,12 +15,27 @@ using csph_test::near;
 using csph_test::rel;
 using csph_test::truth;
 
-static PairState Gas(double rho, double u, double p, double gamma) { return {rho, u, p, eos_sound_speed(gamma, rho, p), gamma}; }
-static double ErrP(const PairStar &a, const PairStar &ex) { return std::fabs(a.p_star - ex.p_star) / ex.p_star; }
-// error of u* relative to the largest velocity jump of the exact solution (solver-accuracy.md's e_u)
-static double ErrU(const PairState &L, const PairState &R, const PairStar &a, const PairStar &ex) {
-  const double s = std::fmax(std::fmax(std::fabs(ex.u_star - L.u), std::fabs(ex.u_star - R.u)), 1e-300);
-  return std::fabs(a.u_star - ex.u_star) / s;
+using csph_test::ErrP;
+using csph_test::ErrU;
+using csph_test::Gas;
+
+// Max p* and u* errors of trrs_pair against the exact solver over 20000 random two-rarefaction
+// pairs (rho, p in [0.1, 10], u in [-2, 2]); gammas equal or drawn per side from [1.1, 3.1].
+template <class RNG> static void RandomTwoRarefactionSweep(RNG &rng, bool equal_gammas, double *ep, double *eu) {
+  std::uniform_real_distribution<double> U01(0.0, 1.0);
+  *ep = *eu = 0;
+  int n = 0;
+  while (n < 20000) {
+    const double g = 1.1 + 2.0 * U01(rng);
+    const PairState L = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), g);
+    const PairState R = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), equal_gammas ? g : 1.1 + 2.0 * U01(rng));
+    const PairStar ex = exact_pair(L, R);
+    if (!(ex.p_star > 0 && ex.p_star <= std::fmin(L.p, R.p))) continue; // two rarefactions, no vacuum
+    ++n;
+    const PairStar t = trrs_pair(L, R);
+    *ep = std::fmax(*ep, ErrP(t, ex));
+    *eu = std::fmax(*eu, ErrU(L, R, t, ex));
+  }
 }
 
 int main() {
@@ -44,19 +60,8 @@ int main() {
     truth(what, eu <= 1e-12);
   }
   {
-    double ep = 0, eu = 0;
-    int n = 0;
-    while (n < 20000) {
-      const double g = 1.1 + 2.0 * U01(rng);
-      const PairState L = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), g);
-      const PairState R = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), g);
-      const PairStar ex = exact_pair(L, R);
-      if (!(ex.p_star > 0 && ex.p_star <= std::fmin(L.p, R.p))) continue; // two rarefactions, no vacuum
-      ++n;
-      const PairStar t = trrs_pair(L, R);
-      ep = std::fmax(ep, ErrP(t, ex));
-      eu = std::fmax(eu, ErrU(L, R, t, ex));
-    }
+    double ep, eu;
+    RandomTwoRarefactionSweep(rng, true, &ep, &eu);
     std::snprintf(what, sizeof(what), "20000 random two-rarefaction pairs, equal gammas: TRRS p* rel error %.2e <= 1e-12", ep);
     truth(what, ep <= 1e-12);
     std::snprintf(what, sizeof(what), "20000 random two-rarefaction pairs, equal gammas: TRRS u* error %.2e <= 1e-12", eu);
@@ -75,18 +80,8 @@ int main() {
   }
   // 2. different gammas: no closed form, trrs_pair uses the exact solver (trrs.hpp)
   {
-    double ep = 0, eu = 0;
-    int n = 0;
-    while (n < 20000) {
-      const PairState L = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), 1.1 + 2 * U01(rng));
-      const PairState R = Gas(std::pow(10, 2 * U01(rng) - 1), 4 * U01(rng) - 2, std::pow(10, 2 * U01(rng) - 1), 1.1 + 2 * U01(rng));
-      const PairStar ex = exact_pair(L, R);
-      if (!(ex.p_star > 0 && ex.p_star <= std::fmin(L.p, R.p))) continue;
-      ++n;
-      const PairStar t = trrs_pair(L, R);
-      ep = std::fmax(ep, ErrP(t, ex));
-      eu = std::fmax(eu, ErrU(L, R, t, ex));
-    }
+    double ep, eu;
+    RandomTwoRarefactionSweep(rng, false, &ep, &eu);
     std::snprintf(what, sizeof(what), "20000 random two-rarefaction pairs, gammas in [1.1,3.1]: trrs p* rel error %.2e <= 1e-12", ep);
     truth(what, ep <= 1e-12);
     std::snprintf(what, sizeof(what), "same: trrs u* error %.2e <= 1e-12", eu);
