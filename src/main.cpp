@@ -16,6 +16,8 @@ static const char help[] =
   "         dt <= C min D_i/(c_i + max|v_i - v_j|), C = -sph_cfl (default 0.3). Recommended: rk 2a or\n"
   "         3bs, or -ts_type ssp -ts_ssp_type rks3; -ts_adapt_type none -ts_dt DT for a fixed step.\n"
   "Output:  -final_csv FILE (x,rho,u,p,e and the exact solution), one summary line at the end.\n"
+  "MPI:     mpiexec -n P csph ...: particles distributed by index, halos exchanged every RHS; the\n"
+  "         results are the serial ones (docs/performance.md).\n"
   "Example: csph -scene paper32 -final_csv paper32.csv\n\n";
 
 // csph driver: reads the scene and scheme, builds the particle state Vec, runs TSSolve, reports
@@ -226,6 +228,7 @@ static std::string Field(bool valid, PetscReal v) {
 // The exact solution on a fine uniform grid over the particles' extent (-sph_exact_csv).
 static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, const Profiles &prof, const Reference &ref) {
   const int npts = 2001;
+  if (prof.x.empty()) return 0; // not rank 0: the profiles are gathered there
   const PetscReal a = *std::min_element(prof.x.begin(), prof.x.end()), b = *std::max_element(prof.x.begin(), prof.x.end());
   const PetscReal nan = std::numeric_limits<PetscReal>::quiet_NaN();
   CsvTable t;
@@ -243,14 +246,11 @@ static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, cons
 
 static PetscErrorCode Run(RunCtx &run) {
   MPI_Comm comm = PETSC_COMM_WORLD;
-  PetscMPIInt size;
   char csv_path[PETSC_MAX_PATH_LEN] = "", exact_path[PETSC_MAX_PATH_LEN] = "", h5_path[PETSC_MAX_PATH_LEN] = "", restart_arg[PETSC_MAX_PATH_LEN] = "";
   PetscBool has_csv, has_exact_csv, has_h5, has_restart, monitor_conservation = PETSC_FALSE, progress = PETSC_FALSE, progress_set, set;
   PetscReal output_dt = 0;
   PetscBool adapt_error = PETSC_FALSE, dt_floor_set, allow_unused = PETSC_FALSE;
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
-  PetscCheck(size == 1, comm, PETSC_ERR_SUP, "csph runs on one MPI rank for now (particles distributed across ranks arrive with the MPI issue)");
   PetscCall(CsphTSAdaptRegisterSPHCFL());
   PetscCall(CsphTSRegisterARKode());
 
@@ -304,11 +304,9 @@ static PetscErrorCode Run(RunCtx &run) {
   ParticleSet ps;
   PetscCall(SceneCreateParticles(run.scene, &ps));
   SPHContext &sph = run.sph;
-  PetscCall(SPHSetUp(run.scene, ps, scheme, &sph));
+  PetscCall(SPHSetUp(comm, run.scene, ps, scheme, &sph)); // particles distributed by index over the ranks
   Vec U;
-  PetscCall(VecCreateMPI(comm, NFIELDS * sph.n, PETSC_DETERMINE, &U));
-  PetscCall(VecSetBlockSize(U, NFIELDS));
-  PetscCall(PetscObjectSetName((PetscObject)U, "state"));
+  PetscCall(SPHCreateState(&sph, &U));
   PetscCall(SPHStateFromParticles(&sph, ps, U));
   SnapshotTime restart_at = {0, 0, 0};
   if (has_restart) {
@@ -381,7 +379,7 @@ static PetscErrorCode Run(RunCtx &run) {
   // wall impulse by quadrature (TSRK integrates it with the step's own weights)
   TSType ts_type;
   PetscCall(TSGetType(ts, &ts_type));
-  const bool walls = sph.bc_left == BC_WALL || sph.bc_right == BC_WALL;
+  const bool walls = sph.domain_left == BC_WALL || sph.domain_right == BC_WALL;
   const bool impulse = walls && !std::strcmp(ts_type, TSRK);
   Vec impulse_vec = nullptr;
   if (impulse) {
@@ -410,8 +408,8 @@ static PetscErrorCode Run(RunCtx &run) {
     std::string method = ts_type;
     if (!std::strcmp(ts_type, TSRK)) { TSRKType rk; PetscCall(TSRKGetType(ts, &rk)); method += std::string("/") + rk; }
     if (!std::strcmp(ts_type, TSSSP)) { TSSSPType sp; PetscCall(TSSSPGetType(ts, &sp)); method += std::string("/") + sp; }
-    std::snprintf(line, sizeof(line), "scene=%s n=%lld %s ts=%s adapt=%s dt0=%g t_final=%g version=%s", run.scene.name.c_str(), (long long)sph.n, desc,
-                  method.c_str(), adapt_type, (double)dt, (double)t_final, CSPH_VERSION);
+    std::snprintf(line, sizeof(line), "scene=%s n=%lld %s ts=%s adapt=%s dt0=%g t_final=%g ranks=%d version=%s", run.scene.name.c_str(),
+                  (long long)sph.n_global, desc, method.c_str(), adapt_type, (double)dt, (double)t_final, (int)sph.size, CSPH_VERSION);
     config = line;
     PetscCall(PetscPrintf(comm, "csph config: %s\n", line));
   }
@@ -490,6 +488,7 @@ static PetscErrorCode Run(RunCtx &run) {
     PetscCall(VecDestroy(&U));
     PetscCall(VecDestroy(&impulse_vec));
     PetscCall(VecDestroy(&run.last_good));
+    PetscCall(SPHDestroy(&sph));
     run.failed = true;
     SETERRQ(comm, PETSC_ERR_NOT_CONVERGED, "run failed");
   }
@@ -500,7 +499,16 @@ static PetscErrorCode Run(RunCtx &run) {
   ref.setup(run.scene, t_end);
   Profiles prof;
   PetscCall(SPHProfiles(&sph, U, run.scene, &ref, &prof));
-  const L1Errors l1 = L1FromProfiles(prof, run.scene, &ref);
+  L1Errors l1 = L1FromProfiles(prof, run.scene, &ref); // rank 0 holds the profiles: its errors are the run's
+  {
+    PetscReal v[6] = {(PetscReal)l1.valid, l1.rho, l1.u, l1.p, l1.e, (PetscReal)l1.count};
+    PetscCallMPI(MPI_Bcast(v, 6, MPIU_REAL, 0, comm));
+    l1.valid = v[0] != 0, l1.rho = v[1], l1.u = v[2], l1.p = v[3], l1.e = v[4], l1.count = (PetscInt)v[5];
+  }
+  SolveCounts solves = sph.solves; // every rank's pair solves (the halo's pairs are solved on both sides)
+  PetscInt64 fallbacks = sph.reconstruct_fallbacks;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &solves, 5, MPIU_INT64, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fallbacks, 1, MPIU_INT64, MPI_SUM, comm));
   if (!l1.valid) PetscCall(PetscPrintf(comm, "csph note: no L1 errors: %s\n", l1.reason.c_str()));
   PetscCall(SPHTotals(&sph, U, &tot1));
   const PetscReal dmass = std::fabs(tot1.mass - tot0.mass) / tot0.mass;
@@ -525,14 +533,14 @@ static PetscErrorCode Run(RunCtx &run) {
     extra += buf;
   }
   if (run.h5) extra += " snapshots=" + std::to_string((long long)run.h5->count());
-  extra = " solves_trrs=" + std::to_string((long long)sph.solves.trrs) + " solves_newton=" + std::to_string((long long)sph.solves.newton) +
-          " reconstruct_fallbacks=" + std::to_string((long long)sph.reconstruct_fallbacks) + extra;
+  extra = " solves_trrs=" + std::to_string((long long)solves.trrs) + " solves_newton=" + std::to_string((long long)solves.newton) +
+          " reconstruct_fallbacks=" + std::to_string((long long)fallbacks) + extra;
   PetscCall(PetscPrintf(comm,
                         "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "
                         "l1_p=%s l1_e=%s dmass=%.3e dmomentum=%.3e denergy=%.3e t=%.10g solves_acoustic=%lld solves_dukowicz=%lld solves_exact=%lld%s\n",
-                        run.scene.name.c_str(), sph.n, steps, rejected, (long long)sph.rhs_evals, wall_s, Field(l1.valid, l1.rho).c_str(),
+                        run.scene.name.c_str(), sph.n_global, steps, rejected, (long long)sph.rhs_evals, wall_s, Field(l1.valid, l1.rho).c_str(),
                         Field(l1.valid, l1.u).c_str(), Field(l1.valid, l1.p).c_str(), Field(l1.valid, l1.e).c_str(), (double)dmass, (double)dmomentum,
-                        (double)denergy, (double)t_end, (long long)sph.solves.acoustic, (long long)sph.solves.dukowicz, (long long)sph.solves.exact,
+                        (double)denergy, (double)t_end, (long long)solves.acoustic, (long long)solves.dukowicz, (long long)solves.exact,
                         extra.c_str()));
   if (has_csv) PetscCall(WriteProfiles(comm, csv_path, run, U, &ref));
   if (has_exact_csv && ref.valid_on(-PETSC_MAX_REAL, PETSC_MAX_REAL, nullptr)) PetscCall(WriteExactCsv(comm, exact_path, prof, ref));
@@ -541,6 +549,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(VecDestroy(&U));
   PetscCall(VecDestroy(&impulse_vec));
   PetscCall(VecDestroy(&run.last_good));
+  PetscCall(SPHDestroy(&sph));
   PetscFunctionReturn(0);
 }
 

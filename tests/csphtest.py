@@ -15,21 +15,38 @@ _passed = 0
 _failed = 0
 
 
-def run(args, csv_out=False, expect_fail=False):
-    """Runs csph with args; returns (summary dict, columns dict or None, completed process)."""
+def mpiexec(ranks):
+    """Open MPI's launcher for `ranks` processes (as root it needs --allow-run-as-root; more ranks
+    than cores need --oversubscribe)."""
+    cmd = ["mpiexec", "-n", str(ranks)]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    if ranks > (os.cpu_count() or 1):
+        cmd.append("--oversubscribe")
+    return cmd
+
+
+def run(args, csv_out=False, expect_fail=False, ranks=1):
+    """Runs csph with args (on `ranks` MPI ranks when > 1); returns (summary dict, columns dict or
+    None, completed process)."""
     cols = None
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "final.csv")
-        cmd = [CSPH] + list(args) + (["-final_csv", path] if csv_out else [])
+        cmd = (mpiexec(ranks) if ranks > 1 else []) + [CSPH] + list(args) + (["-final_csv", path] if csv_out else [])
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0 and not expect_fail:
             sys.stdout.write(proc.stdout + proc.stderr)
             raise SystemExit("csph failed (exit %d): %s" % (proc.returncode, " ".join(cmd)))
         if csv_out and os.path.exists(path):
-            with open(path) as f:
-                rows = list(csv.reader(f))
-            cols = {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(rows[0])}
+            cols = read_csv(path)
     return summary(proc.stdout), cols, proc
+
+
+def read_csv(path):
+    """Columns of a csph CSV file by name."""
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return {name: [float(r[k]) for r in rows[1:]] for k, name in enumerate(rows[0])}
 
 
 def summary(text):

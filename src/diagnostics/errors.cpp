@@ -6,6 +6,24 @@
 
 namespace csph {
 
+// One column of this rank's particles appended, in rank order, to rank 0's column.
+static PetscErrorCode GatherColumn(const SPHContext *sph, std::vector<PetscReal> *col) {
+  PetscFunctionBeginUser;
+  if (sph->size == 1) PetscFunctionReturn(0);
+  std::vector<PetscMPIInt> counts(sph->size), offsets(sph->size);
+  const PetscMPIInt mine = (PetscMPIInt)col->size();
+  PetscCallMPI(MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, sph->comm));
+  std::vector<PetscReal> all;
+  if (sph->rank == 0) {
+    PetscMPIInt total = 0;
+    for (PetscMPIInt r = 0; r < sph->size; ++r) offsets[r] = total, total += counts[r];
+    all.resize((size_t)total);
+  }
+  PetscCallMPI(MPI_Gatherv(col->data(), mine, MPIU_REAL, all.data(), counts.data(), offsets.data(), MPIU_REAL, 0, sph->comm));
+  col->swap(all); // rank 0: every particle; the others: none
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, Profiles *prof) {
   const PetscScalar *u;
   const PetscReal nan = std::numeric_limits<PetscReal>::quiet_NaN();
@@ -13,17 +31,17 @@ PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, con
   PetscFunctionBeginUser;
   *prof = Profiles();
   PetscCall(VecGetArrayRead(U, &u));
-  for (PetscInt i = 0; i < sph->n; ++i) {
-    const PetscScalar *s = u + NFIELDS * i;
+  for (PetscInt g = sph->own_lo; g < sph->own_hi; ++g) {
+    const PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
     PetscReal x = s[SX];
-    if (sph->periodic()) x = sph->x_left + std::fmod(std::fmod(x - sph->x_left, sph->length()) + sph->length(), sph->length());
+    if (sph->domain_periodic()) x = sph->x_left + std::fmod(std::fmod(x - sph->x_left, sph->length()) + sph->length(), sph->length());
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     prof->x.push_back(x);
     prof->rho.push_back(s[SRHO]);
     prof->u.push_back(s[SU]);
     prof->e.push_back(e);
-    prof->p.push_back((sph->gamma[i] - 1) * s[SRHO] * e);
-    prof->m.push_back(sph->m[i]);
+    prof->p.push_back((sph->gamma_all[g] - 1) * s[SRHO] * e);
+    prof->m.push_back(sph->m_all[g]);
     if (ref) {
       const ReferenceState r = ref->sample(x);
       prof->rho_exact.push_back(r.rho);
@@ -35,6 +53,8 @@ PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, con
     }
   }
   PetscCall(VecRestoreArrayRead(U, &u));
+  for (std::vector<PetscReal> *v : {&prof->x, &prof->rho, &prof->u, &prof->p, &prof->e, &prof->m, &prof->rho_exact, &prof->u_exact, &prof->p_exact, &prof->e_exact})
+    PetscCall(GatherColumn(sph, v));
   PetscFunctionReturn(0);
 }
 

@@ -20,6 +20,7 @@ struct Profiles {
   std::vector<PetscReal> rho_exact, u_exact, p_exact, e_exact; // NaN without a reference / in vacuum
 };
 
+// Every particle's profile on rank 0 (the other ranks get none); collective.
 PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, Profiles *prof);
 L1Errors L1FromProfiles(const Profiles &prof, const Scene &scene, const Reference *ref);
 

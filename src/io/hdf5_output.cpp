@@ -39,8 +39,8 @@ PetscErrorCode Hdf5Output::Setup(MPI_Comm comm, const std::string &path, const S
   scene_ = &scene;
   config_ = config;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(VecCreateMPI(comm, sph->n, PETSC_DETERMINE, &field_));
-  PetscCall(VecCreateMPI(comm, 3 * sph->n, PETSC_DETERMINE, &geometry_));
+  PetscCall(VecCreateMPI(comm, sph->n_owned(), sph->n_global, &field_)); // laid out like the state
+  PetscCall(VecCreateMPI(comm, 3 * sph->n_owned(), 3 * sph->n_global, &geometry_));
   PetscCall(VecSetBlockSize(geometry_, 3));
   PetscCall(PetscObjectSetName((PetscObject)geometry_, "geometry"));
   PetscCall(VecCreateMPI(comm, rank ? 0 : 1, 1, &scalar_));
@@ -69,19 +69,20 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
   PetscCall(VecGetArrayRead(U, &u));
   for (int q = 0; q < 12; ++q) {
     PetscCall(VecGetArray(field_, &f));
-    for (PetscInt i = 0; i < sph->n; ++i) {
+    for (PetscInt i = 0; i < sph->n_owned(); ++i) { // this rank's particles; VecView writes its part
       const PetscScalar *s = u + NFIELDS * i;
+      const PetscReal gamma = sph->gamma_all[sph->own_lo + i];
       const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-      const PetscReal p = std::max(0.0, eos_pressure(sph->gamma[i], s[SRHO], e));
+      const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
       switch (q) {
       case 0: f[i] = s[SX]; break;
       case 1: f[i] = s[SU]; break;
       case 2: f[i] = s[SRHO]; break;
       case 3: f[i] = e; break;
       case 4: f[i] = p; break;
-      case 5: f[i] = eos_sound_speed(sph->gamma[i], s[SRHO], p); break;
-      case 6: f[i] = sph->m[i]; break;
-      case 7: f[i] = sph->gamma[i]; break;
+      case 5: f[i] = eos_sound_speed(gamma, s[SRHO], p); break;
+      case 6: f[i] = sph->m_all[sph->own_lo + i]; break;
+      case 7: f[i] = gamma; break;
       default: {
         const ReferenceState r = exact ? ref.sample(s[SX]) : ReferenceState{nan, nan, nan, nan, true};
         const PetscReal vals[4] = {r.rho, r.vacuum ? nan : r.u, r.p, r.vacuum ? nan : r.e};
@@ -94,7 +95,7 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
     PetscCall(VecView(field_, v));
   }
   PetscCall(VecGetArray(geometry_, &f));
-  for (PetscInt i = 0; i < sph->n; ++i) {
+  for (PetscInt i = 0; i < sph->n_owned(); ++i) {
     f[3 * i] = u[NFIELDS * i + SX];
     f[3 * i + 1] = f[3 * i + 2] = 0;
   }
@@ -116,12 +117,12 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
   PetscCall(PetscViewerHDF5PopTimestepping(v));
   if (k == 0) { // what the file is: scene, particles, boundaries, energy variable, configuration
     char *options;
-    const PetscInt n = sph->n;
+    const PetscInt n = sph->n_global;
     PetscCall(PetscOptionsGetAll(nullptr, &options));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "scene", PETSC_STRING, scene_->name.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "n", PETSC_INT, &n));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_left", PETSC_STRING, BCTypes[sph->bc_left]));
-    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_right", PETSC_STRING, BCTypes[sph->bc_right]));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_left", PETSC_STRING, BCTypes[sph->domain_left]));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_right", PETSC_STRING, BCTypes[sph->domain_right]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "energy", PETSC_STRING, EnergyModes[sph->scheme.energy]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "config", PETSC_STRING, config_.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "options", PETSC_STRING, options));
@@ -233,27 +234,32 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
   PetscCall(PetscFree(bc_left));
   PetscCall(PetscFree(bc_right));
   PetscCall(PetscFree(energy));
-  PetscCheck(n == sph->n, comm, PETSC_ERR_USER_INPUT, "The restart file %s has %" PetscInt_FMT " particles, the scene %" PetscInt_FMT, path.c_str(), n, sph->n);
-  PetscCheck(left == BCTypes[sph->bc_left] && right == BCTypes[sph->bc_right], comm, PETSC_ERR_USER_INPUT,
-             "The restart file %s has boundaries %s|%s, the scene %s|%s", path.c_str(), left.c_str(), right.c_str(), BCTypes[sph->bc_left], BCTypes[sph->bc_right]);
+  PetscCheck(n == sph->n_global, comm, PETSC_ERR_USER_INPUT, "The restart file %s has %" PetscInt_FMT " particles, the scene %" PetscInt_FMT, path.c_str(), n,
+             sph->n_global);
+  PetscCheck(left == BCTypes[sph->domain_left] && right == BCTypes[sph->domain_right], comm, PETSC_ERR_USER_INPUT,
+             "The restart file %s has boundaries %s|%s, the scene %s|%s", path.c_str(), left.c_str(), right.c_str(), BCTypes[sph->domain_left],
+             BCTypes[sph->domain_right]);
   PetscCall(PetscViewerHDF5PushTimestepping(v));
   PetscCall(PetscViewerHDF5SetTimestep(v, k));
   // masses and gammas must match the scene's to the bit
   Vec field;
   const PetscScalar *f;
-  PetscCall(VecCreateMPI(comm, sph->n, PETSC_DETERMINE, &field));
+  PetscCall(VecCreateMPI(comm, sph->n_owned(), sph->n_global, &field)); // this rank's part, whatever the writer's ranks
   for (const char *name : {"m", "gamma"}) {
     PetscCall(PetscObjectSetName((PetscObject)field, name));
     PetscCall(VecLoad(field, v));
     PetscCall(VecGetArrayRead(field, &f));
-    const std::vector<PetscReal> &mine = name[0] == 'm' ? sph->m : sph->gamma;
-    PetscInt mismatch = -1;
-    for (PetscInt i = 0; i < sph->n && mismatch < 0; ++i)
-      if (f[i] != mine[i]) mismatch = i;
-    const PetscReal theirs = mismatch >= 0 ? f[mismatch] : 0;
+    const std::vector<PetscReal> &mine = name[0] == 'm' ? sph->m_all : sph->gamma_all;
+    PetscInt mismatch = sph->n_global; // the first mismatching global index, over all ranks
+    for (PetscInt g = sph->own_lo; g < sph->own_hi && mismatch == sph->n_global; ++g)
+      if (f[g - sph->own_lo] != mine[g]) mismatch = g;
+    PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &mismatch, 1, MPIU_INT, MPI_MIN, comm));
+    PetscReal theirs = mismatch >= sph->own_lo && mismatch < sph->own_hi ? f[mismatch - sph->own_lo] : 0;
+    PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &theirs, 1, MPIU_REAL, MPIU_SUM, comm)); // from its owner
     PetscCall(VecRestoreArrayRead(field, &f));
-    PetscCheck(mismatch < 0, comm, PETSC_ERR_USER_INPUT, "The restart file %s does not match the scene: %s of particle %" PetscInt_FMT " is %.17g there, %.17g here",
-               path.c_str(), name, mismatch, (double)theirs, (double)mine[mismatch]);
+    PetscCheck(mismatch == sph->n_global, comm, PETSC_ERR_USER_INPUT,
+               "The restart file %s does not match the scene: %s of particle %" PetscInt_FMT " is %.17g there, %.17g here", path.c_str(), name, mismatch,
+               (double)theirs, (double)mine[std::min(mismatch, sph->n_global - 1)]);
   }
   PetscCall(VecDestroy(&field));
   PetscCall(PetscObjectSetName((PetscObject)U, "state"));
@@ -264,7 +270,7 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
     PetscScalar *u;
     const PetscReal sign = sph->scheme.energy == ENERGY_TOTAL ? 1.0 : -1.0;
     PetscCall(VecGetArray(U, &u));
-    for (PetscInt i = 0; i < sph->n; ++i) u[NFIELDS * i + SW] += sign * 0.5 * u[NFIELDS * i + SU] * u[NFIELDS * i + SU];
+    for (PetscInt i = 0; i < sph->n_owned(); ++i) u[NFIELDS * i + SW] += sign * 0.5 * u[NFIELDS * i + SU] * u[NFIELDS * i + SU];
     PetscCall(VecRestoreArray(U, &u));
   }
   *when = times[k];

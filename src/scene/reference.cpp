@@ -35,14 +35,16 @@ void Reference::setup(const Scene &scene, PetscReal t) {
   case BC_FREE: add(first.x0, kVacuum, Gas(first), "left free end"); break;
   case BC_WALL: add(first.x0, Gas(first, -1), Gas(first), "left wall"); break;
   case BC_PERIODIC: add(first.x0, Gas(last), Gas(first), "periodic interface"); break;
-  case BC_TRANSMISSIVE: break;
+  case BC_TRANSMISSIVE:
+  case BC_HALO: break; // not a scene end
   }
   for (size_t k = 1; k < reg.size(); ++k) add(reg[k].x0, Gas(reg[k - 1]), Gas(reg[k]), "interface " + std::to_string(k));
   switch (scene.bc_right) {
   case BC_FREE: add(last.x1, Gas(last), kVacuum, "right free end"); break;
   case BC_WALL: add(last.x1, Gas(last), Gas(last, -1), "right wall"); break;
   case BC_PERIODIC: add(last.x1, Gas(last), Gas(first), "periodic interface"); break;
-  case BC_TRANSMISSIVE: break;
+  case BC_TRANSMISSIVE:
+  case BC_HALO: break; // not a scene end
   }
   // a transmissive end is the end of the material: the first (last) fan must not have reached the
   // particle that started at that end, which moves with its region's velocity

@@ -8,7 +8,8 @@
 
 namespace csph {
 
-typedef enum { BC_FREE, BC_WALL, BC_TRANSMISSIVE, BC_PERIODIC } BCType;
+// BC_HALO is not a scene option: the end of a rank's particle window inside the domain (sph.hpp).
+typedef enum { BC_FREE, BC_WALL, BC_TRANSMISSIVE, BC_PERIODIC, BC_HALO } BCType;
 extern const char *const BCTypes[];
 
 struct Region {

@@ -101,7 +101,7 @@ static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const P
 //   transmissive: the end particle's own state, p* = p_b, v* = v_b
 static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
-  if (bc == BC_PERIODIC || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE)) return;
+  if (bc == BC_PERIODIC || bc == BC_HALO || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE)) return;
   const PetscInt b = side == 0 ? 0 : sph->n - 1;
   const PetscReal s = side == 0 ? -1.0 : 1.0;
   const PetscReal v_b = u[NFIELDS * b + SU];
@@ -130,26 +130,31 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   (side == 0 ? sph->vstar_left : sph->vstar_right)[b] = v_star;
 }
 
-// p* at each wall partner of state U (0 where the end is not a wall), without a full evaluation.
+// p* at each wall partner of state U (0 where the end is not a wall), without a full evaluation;
+// the rank that owns the end particle solves it, every rank gets it.
 PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]) {
   const PetscScalar *u;
+  PetscReal mine[2] = {0, 0};
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(U, &u));
   for (int side = 0; side < 2; ++side) {
-    p_star[side] = 0;
-    if ((side == 0 ? sph->bc_left : sph->bc_right) != BC_WALL) continue;
-    const PetscInt b = side == 0 ? 0 : sph->n - 1;
-    const PetscScalar *s = u + NFIELDS * b;
+    const bool owner = side == 0 ? sph->own_lo == 0 : sph->own_hi == sph->n_global;
+    if ((side == 0 ? sph->domain_left : sph->domain_right) != BC_WALL || !owner) continue;
+    const PetscInt g = side == 0 ? 0 : sph->n_global - 1;
+    const PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
+    const PetscReal gamma = sph->gamma_all[g];
     const PetscReal e = sph->scheme.energy == ENERGY_TOTAL ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-    const PetscReal p = std::max(0.0, eos_pressure(sph->gamma[b], s[SRHO], e));
+    const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
     const PetscReal axis = side == 0 ? -1.0 : 1.0;
-    const PairState Sb = {s[SRHO], axis * s[SU], p, eos_sound_speed(sph->gamma[b], s[SRHO], p), sph->gamma[b]};
+    const PairState Sb = {s[SRHO], axis * s[SU], p, eos_sound_speed(gamma, s[SRHO], p), gamma};
     PairState mirror = Sb;
     mirror.u = -Sb.u;
     SolveCounts uncounted;
-    p_star[side] = SolveWallPair(sph, Sb, mirror, uncounted).p_star;
+    mine[side] = SolveWallPair(sph, Sb, mirror, uncounted).p_star;
   }
   PetscCall(VecRestoreArrayRead(U, &u));
+  if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(mine, p_star, 2, MPIU_REAL, MPIU_SUM, sph->comm));
+  else p_star[0] = mine[0], p_star[1] = mine[1];
   PetscFunctionReturn(0);
 }
 
@@ -158,15 +163,14 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   SPHContext *sph = static_cast<SPHContext *>(ctx);
   const PetscScalar *u;
   PetscScalar *f;
-  const PetscInt n = sph->n;
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(sph->ev_rhs, 0, 0, 0, 0));
   ++sph->rhs_evals;
-  PetscCall(VecGetArrayRead(U, &u));
+  PetscCall(SPHGetWindowDerived(sph, U, &u)); // own particles and their halo (derived fields computed)
+  const PetscInt n = sph->n;
   PetscCall(VecGetArray(F, &f));
 
   PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
-  SPHComputeDerived(sph, u);
   if (sph->scheme.weights == WEIGHTS_KERNEL) SPHFindPairs(sph, u); // the consistent weights pair nearest neighbours directly
   for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin(), acc->end(), 0.0);
   for (PetscInt i = 0; i < n; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
@@ -190,9 +194,9 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   const CspmMode cspm = sph->scheme.cspm;
   const bool has_ends = !sph->periodic(), total = sph->scheme.energy == ENERGY_TOTAL;
   const bool contact_motion = sph->scheme.motion == MOTION_CONTACT;
-  for (PetscInt i = 0; i < n; ++i) {
+  for (PetscInt i = sph->own_begin; i < sph->own_end; ++i) { // the halo's rates belong to other ranks
     const PetscScalar *s = u + NFIELDS * i;
-    PetscScalar *fi = f + NFIELDS * i;
+    PetscScalar *fi = f + NFIELDS * (i - sph->own_begin);
     const PetscReal rho = s[SRHO], v = s[SU];
     const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
     PetscReal drho, dv, de, dE;
@@ -216,7 +220,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(PetscLogEventEnd(sph->ev_cspm, 0, 0, 0, 0));
 
   PetscCall(VecRestoreArray(F, &f));
-  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(SPHRestoreWindow(sph, U, &u));
   PetscCall(PetscLogEventEnd(sph->ev_rhs, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

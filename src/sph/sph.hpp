@@ -23,12 +23,31 @@ struct Pair {
 };
 
 
+// The kernels (pair loop, reconstruction, time-step bound, state check) work on a window of n
+// particles: on one rank every particle; on P ranks this rank's own particles plus `halo`
+// neighbours on each side, gathered from the other ranks by a VecScatter (sph/halo.cpp) and
+// unwrapped across a periodic end. The window's ends are the domain's ends where it reaches them,
+// BC_HALO where it stops inside the domain (no boundary partner; those particles' rates are dropped).
 struct SPHContext {
   Scheme scheme;
-  PetscInt n = 0;
-  std::vector<PetscReal> m, gamma;
-  BCType bc_left = BC_FREE, bc_right = BC_FREE;
+  PetscInt n = 0;                    // particles in the window
+  std::vector<PetscReal> m, gamma;   // of the window's particles
+  BCType bc_left = BC_FREE, bc_right = BC_FREE; // the window's ends
   PetscReal x_left = 0, x_right = 0; // domain ends (walls, periodic length)
+
+  // distribution over the ranks (sph/halo.cpp)
+  MPI_Comm comm = MPI_COMM_NULL;
+  PetscMPIInt size = 1, rank = 0;
+  PetscInt n_global = 0;
+  std::vector<PetscReal> m_all, gamma_all; // every particle, by global index
+  BCType domain_left = BC_FREE, domain_right = BC_FREE;
+  PetscInt own_lo = 0, own_hi = 0;       // global indices this rank owns
+  PetscInt first = 0;                    // global index of window particle 0 (< 0 or beyond: wrapped)
+  PetscInt own_begin = 0, own_end = 0;   // the owned particles in window indices
+  PetscInt halo = 0;                     // halo particles on each side
+  VecScatter halo_scatter = nullptr;     // U -> halo_values (P > 1)
+  Vec halo_values = nullptr;             // the halo particles' states, left then right
+  std::vector<PetscScalar> window;       // the window's state (P > 1): halo, own, halo
 
   // derived per evaluation (work space, sized once)
   std::vector<PetscReal> D, p, c, e;
@@ -42,16 +61,30 @@ struct SPHContext {
   SolveCounts solves;
   PetscInt64 reconstruct_fallbacks = 0; // muscl pairs that fell back to first order (rho or p <= 0)
 
-  PetscLogEvent ev_rhs = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
+  PetscLogEvent ev_rhs = 0, ev_halo = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
 
   PetscReal length() const { return x_right - x_left; }
-  bool periodic() const { return bc_left == BC_PERIODIC; }
+  bool periodic() const { return bc_left == BC_PERIODIC; } // the window wraps (one rank, periodic domain)
+  bool domain_periodic() const { return domain_left == BC_PERIODIC; }
+  PetscInt n_owned() const { return own_hi - own_lo; }
+  PetscInt global_index(PetscInt i) const { return ((first + i) % n_global + n_global) % n_global; } // of window particle i
 };
 
-// Sets up masses, gammas and boundaries from the scene's particles, and registers log events.
-PetscErrorCode SPHSetUp(const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph);
+// Sets up masses, gammas and boundaries from the scene's particles, distributes them over the
+// ranks of comm (the halo window), and registers log events.
+PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph);
+PetscErrorCode SPHDestroy(SPHContext *sph);
+// The state Vec of this distribution: n_owned() particles of block size NFIELDS on this rank.
+PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U);
 // Fills U from the particles (x, u, rho, e or E).
 PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &ps, Vec U);
+
+// Halo exchange (sph/halo.cpp): the window's state of U (read-only; one rank: U's own array).
+// SPHGetWindowDerived also computes D, p, c, e and, for kernel weights, checks that the halo
+// covers every pair of the owned particles (it widens the halo when it does not).
+PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u);
+PetscErrorCode SPHGetWindowDerived(SPHContext *sph, Vec U, const PetscScalar **u);
+PetscErrorCode SPHRestoreWindow(SPHContext *sph, Vec U, const PetscScalar **u);
 
 // The RHS of method.md §h: TSRHSFunction.
 PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);
@@ -70,10 +103,10 @@ void SPHFindPairs(SPHContext *sph, const PetscScalar *u);
 PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx);
 // Physical-state check (CsphStateCheckFn); SPHDiagnose says what is wrong and where.
 PetscErrorCode SPHCheckState(TS ts, PetscReal t, Vec U, PetscBool *ok, void *ctx);
-PetscErrorCode SPHDiagnose(const SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok);
+PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok);
 
-// Conserved totals: mass sum m, momentum sum m u, energy sum m (e + u^2/2); and the momentum scale
-// sum m (|u| + c).
+// Conserved totals over all ranks: mass sum m, momentum sum m u, energy sum m (e + u^2/2); and the
+// momentum scale sum m (|u| + c).
 struct Totals {
   PetscReal mass, momentum, energy, momentum_scale;
 };

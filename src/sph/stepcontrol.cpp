@@ -11,10 +11,9 @@ namespace csph {
 PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   SPHContext *sph = static_cast<SPHContext *>(ctx);
   const PetscScalar *u;
-  const PetscInt n = sph->n;
   PetscFunctionBeginUser;
-  PetscCall(VecGetArrayRead(U, &u));
-  SPHComputeDerived(sph, u);
+  PetscCall(SPHGetWindowDerived(sph, U, &u));
+  const PetscInt n = sph->n;
   std::vector<PetscReal> &dv_max = sph->Rrho; // work space: largest |v_i - v_j| over i's contacts
   std::fill(dv_max.begin(), dv_max.end(), 0.0);
   auto contact = [&](PetscInt i, PetscInt j) {
@@ -42,51 +41,63 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     dv_max[b] = std::max(dv_max[b], dv);
   }
   PetscReal dt = PETSC_MAX_REAL;
-  for (PetscInt i = 0; i < n; ++i) {
+  for (PetscInt i = sph->own_begin; i < sph->own_end; ++i) {
     const PetscReal speed = sph->c[i] + dv_max[i];
     if (speed > 0) dt = std::min(dt, sph->D[i] / speed);
   }
-  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(SPHRestoreWindow(sph, U, &u));
+  if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &dt, 1, MPIU_REAL, MPIU_MIN, sph->comm));
   *dt_max = dt < PETSC_MAX_REAL ? sph->scheme.cfl * dt : PETSC_MAX_REAL;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SPHDiagnose(const SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok) {
+// The first failure by particle index, as one rank would find it: non-finite values first (they
+// would also look like crossings), then density, energy and order. On P ranks each rank checks its
+// own particles (the order against the next one, which may be in the halo) and the failure with
+// the lowest (kind, global index) is reported by every rank.
+PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok) {
   const PetscScalar *u;
   static const char *names[NFIELDS] = {"position x", "velocity u", "density rho", "energy"};
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
+  char mine[400] = "";
+  double key = PETSC_MAX_REAL; // kind * n_global + global index of this rank's first failure
   PetscFunctionBeginUser;
-  *ok = PETSC_TRUE;
-  if (msg && len) msg[0] = 0;
-  PetscCall(VecGetArrayRead(U, &u));
-  for (PetscInt i = 0; i < sph->n && *ok; ++i) // non-finite values first: they would also look like crossings
-    for (int q = 0; q < NFIELDS && *ok; ++q)
+  PetscCall(SPHGetWindow(sph, U, &u));
+  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL; ++i)
+    for (int q = 0; q < NFIELDS && key == PETSC_MAX_REAL; ++q)
       if (!std::isfinite(u[NFIELDS * i + q])) {
-        *ok = PETSC_FALSE;
-        if (msg) PetscCall(PetscSNPrintf(msg, len, "non-finite %s (%g) at particle %" PetscInt_FMT, names[q], (double)u[NFIELDS * i + q], i));
+        key = (double)sph->global_index(i);
+        PetscCall(PetscSNPrintf(mine, sizeof(mine), "non-finite %s (%g) at particle %" PetscInt_FMT, names[q], (double)u[NFIELDS * i + q], sph->global_index(i)));
       }
-  for (PetscInt i = 0; i < sph->n && *ok; ++i) {
+  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
+    const PetscInt g = sph->global_index(i);
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     const PetscReal e_tol = 1e-13 * (total ? std::fabs(s[SW]) + 0.5 * s[SU] * s[SU] : 0.0); // round-off of E - u^2/2
-    if (!(s[SRHO] > 0)) {
-      *ok = PETSC_FALSE;
-      if (msg) PetscCall(PetscSNPrintf(msg, len, "density rho = %g <= 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)s[SRHO], i, (double)s[SX]));
-    } else if (e < -e_tol) {
-      *ok = PETSC_FALSE;
-      if (msg) PetscCall(PetscSNPrintf(msg, len, "specific internal energy e = %g < 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)e, i, (double)s[SX]));
-    } else if (i + 1 < sph->n && !(u[NFIELDS * (i + 1) + SX] > s[SX])) {
-      *ok = PETSC_FALSE;
-      if (msg)
-        PetscCall(PetscSNPrintf(msg, len, "particles %" PetscInt_FMT " and %" PetscInt_FMT " crossed (x = %.10g >= %.10g)", i, i + 1, (double)s[SX],
-                                (double)u[NFIELDS * (i + 1) + SX]));
-    }
+    const bool next = i + 1 < sph->n; // the next particle, unless this is the domain's last
+    if (!(s[SRHO] > 0)) PetscCall(PetscSNPrintf(mine, sizeof(mine), "density rho = %g <= 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)s[SRHO], g, (double)s[SX]));
+    else if (e < -e_tol)
+      PetscCall(PetscSNPrintf(mine, sizeof(mine), "specific internal energy e = %g < 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)e, g, (double)s[SX]));
+    else if (next && !(u[NFIELDS * (i + 1) + SX] > s[SX]))
+      PetscCall(PetscSNPrintf(mine, sizeof(mine), "particles %" PetscInt_FMT " and %" PetscInt_FMT " crossed%s (x = %.10g >= %.10g)", g, sph->global_index(i + 1),
+                              sph->global_index(i + 1) < g ? " across the periodic end" : "", (double)s[SX], (double)u[NFIELDS * (i + 1) + SX]));
+    else continue;
+    key = (double)sph->n_global + (double)g;
   }
-  if (*ok && sph->periodic() && sph->n > 1 && !(u[SX] + sph->length() > u[NFIELDS * (sph->n - 1) + SX])) {
-    *ok = PETSC_FALSE;
-    if (msg) PetscCall(PetscSNPrintf(msg, len, "particles %" PetscInt_FMT " and 0 crossed across the periodic end", sph->n - 1));
+  const PetscInt last = sph->n - 1; // one rank, periodic: the wrap contact
+  if (key == PETSC_MAX_REAL && sph->periodic() && sph->n > 1 && !(u[SX] + sph->length() > u[NFIELDS * last + SX])) {
+    key = 2.0 * (double)sph->n_global;
+    PetscCall(PetscSNPrintf(mine, sizeof(mine), "particles %" PetscInt_FMT " and 0 crossed across the periodic end", last));
   }
-  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(SPHRestoreWindow(sph, U, &u));
+  if (sph->size > 1) { // the lowest key wins; its rank says what
+    struct { double key; int rank; } in = {key, (int)sph->rank}, out;
+    PetscCallMPI(MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, sph->comm));
+    key = out.key;
+    if (key != PETSC_MAX_REAL) PetscCallMPI(MPI_Bcast(mine, (int)sizeof(mine), MPI_CHAR, out.rank, sph->comm));
+  }
+  *ok = key == PETSC_MAX_REAL ? PETSC_TRUE : PETSC_FALSE;
+  if (msg && len) PetscCall(PetscStrncpy(msg, *ok ? "" : mine, len));
   PetscFunctionReturn(0);
 }
 
@@ -102,18 +113,21 @@ PetscErrorCode SPHTotals(const SPHContext *sph, Vec U, Totals *tot) {
   PetscFunctionBeginUser;
   *tot = Totals{0, 0, 0, 0};
   PetscCall(VecGetArrayRead(U, &u));
-  for (PetscInt i = 0; i < sph->n; ++i) {
+  for (PetscInt g = sph->own_lo; g < sph->own_hi; ++g) {
+    const PetscInt i = g - sph->own_lo;
     const PetscScalar *s = u + NFIELDS * i;
-    const PetscReal m = sph->m[i], v = s[SU];
+    const PetscReal m = sph->m_all[g], v = s[SU];
     const PetscReal E = total ? s[SW] : s[SW] + 0.5 * v * v;
     const PetscReal e = E - 0.5 * v * v;
-    const PetscReal p = std::max(0.0, (sph->gamma[i] - 1) * s[SRHO] * e);
+    const PetscReal gamma = sph->gamma_all[g];
+    const PetscReal p = std::max(0.0, (gamma - 1) * s[SRHO] * e);
     tot->mass += m;
     tot->momentum += m * v;
     tot->energy += m * E;
-    tot->momentum_scale += m * (std::fabs(v) + std::sqrt(sph->gamma[i] * p / s[SRHO]));
+    tot->momentum_scale += m * (std::fabs(v) + std::sqrt(gamma * p / s[SRHO]));
   }
   PetscCall(VecRestoreArrayRead(U, &u));
+  if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, (PetscReal *)tot, 4, MPIU_REAL, MPIU_SUM, sph->comm));
   PetscFunctionReturn(0);
 }
 

@@ -1,0 +1,196 @@
+// Particles distributed by index over the MPI ranks, and the halo exchange of the RHS: each rank
+// gathers its own particles plus `halo` neighbours on each side into one window (a VecScatter).
+// References: PETSc VecScatterCreate manual page; docs/performance.md ("MPI").
+#include <algorithm>
+#include "sph/sph.hpp"
+
+namespace csph {
+
+// Halo needed by the pair states: one neighbour per side for first order, two with MUSCL (the
+// slopes of the contact's two particles use their own neighbours). Kernel weights start at two and
+// are widened at run time until the halo covers every pair (SPHGetWindowDerived).
+static PetscInt MinimumHalo(const Scheme &s) {
+  if (s.weights == WEIGHTS_KERNEL) return 2;
+  return s.reconstruct == RECONSTRUCT_MUSCL ? 2 : 1;
+}
+
+// The widest halo: a periodic window must not hold a particle twice.
+static PetscInt WidestHalo(const SPHContext *sph) {
+  const PetscInt N = sph->n_global, own_max = N / sph->size + (N % sph->size ? 1 : 0);
+  return sph->domain_periodic() ? (N - own_max) / 2 : N;
+}
+
+// The window [first, first + n) of global indices and its ends; the work arrays sized for it.
+static PetscErrorCode BuildWindow(SPHContext *sph) {
+  const PetscInt N = sph->n_global, H = sph->halo;
+  PetscFunctionBeginUser;
+  PetscInt a = 0, b = N;
+  sph->bc_left = sph->domain_left;
+  sph->bc_right = sph->domain_right;
+  if (sph->size > 1) {
+    if (sph->domain_periodic()) { // unwrapped: the halo crosses the periodic end
+      PetscCheck(H <= WidestHalo(sph), sph->comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "%" PetscInt_FMT " particles on %d ranks: a periodic run needs at least the halo width (%" PetscInt_FMT
+                 ") of particles beyond each rank's own; run on fewer ranks",
+                 N, (int)sph->size, H);
+      a = sph->own_lo - H;
+      b = sph->own_hi + H;
+    } else {
+      a = std::max<PetscInt>(0, sph->own_lo - H);
+      b = std::min(N, sph->own_hi + H);
+    }
+    if (a > 0 || sph->domain_periodic()) sph->bc_left = BC_HALO;
+    if (b < N || sph->domain_periodic()) sph->bc_right = BC_HALO;
+  }
+  sph->first = a;
+  sph->n = b - a;
+  sph->own_begin = sph->own_lo - a;
+  sph->own_end = sph->own_hi - a;
+  sph->m.resize((size_t)sph->n);
+  sph->gamma.resize((size_t)sph->n);
+  for (PetscInt w = 0; w < sph->n; ++w) {
+    sph->m[w] = sph->m_all[sph->global_index(w)];
+    sph->gamma[w] = sph->gamma_all[sph->global_index(w)];
+  }
+  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE,
+                                    &sph->vstar_left, &sph->vstar_right})
+    v->assign((size_t)sph->n, 0.0);
+  sph->pairs.reserve(4 * (size_t)sph->n);
+  PetscCall(VecScatterDestroy(&sph->halo_scatter)); // rebuilt on the next exchange
+  PetscCall(VecDestroy(&sph->halo_values));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph) {
+  PetscFunctionBeginUser;
+  sph->scheme = scheme;
+  sph->comm = comm;
+  PetscCallMPI(MPI_Comm_size(comm, &sph->size));
+  PetscCallMPI(MPI_Comm_rank(comm, &sph->rank));
+  sph->n_global = (PetscInt)ps.x.size();
+  sph->m_all = ps.m;
+  sph->gamma_all = ps.gamma;
+  sph->domain_left = scene.bc_left;
+  sph->domain_right = scene.bc_right;
+  sph->x_left = scene.x_left();
+  sph->x_right = scene.x_right();
+  // contiguous blocks of particles, the first N % P ranks one more (PETSc's default split)
+  const PetscInt N = sph->n_global, P = sph->size, r = sph->rank;
+  PetscCheck(N >= P, comm, PETSC_ERR_ARG_OUTOFRANGE, "%" PetscInt_FMT " particles on %d ranks: every rank needs at least one particle", N, (int)P);
+  sph->own_lo = r * (N / P) + std::min(r, N % P);
+  sph->own_hi = sph->own_lo + N / P + (r < N % P ? 1 : 0);
+  sph->halo = P > 1 ? MinimumHalo(scheme) : 0;
+  PetscCall(BuildWindow(sph));
+  PetscCall(PetscLogEventRegister("SPHRHS", TS_CLASSID, &sph->ev_rhs));
+  PetscCall(PetscLogEventRegister("SPHHalo", TS_CLASSID, &sph->ev_halo));
+  PetscCall(PetscLogEventRegister("SPHNeighbours", TS_CLASSID, &sph->ev_neighbours));
+  PetscCall(PetscLogEventRegister("SPHPairRiemann", TS_CLASSID, &sph->ev_pairs));
+  PetscCall(PetscLogEventRegister("SPHCSPM", TS_CLASSID, &sph->ev_cspm));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHDestroy(SPHContext *sph) {
+  PetscFunctionBeginUser;
+  PetscCall(VecScatterDestroy(&sph->halo_scatter));
+  PetscCall(VecDestroy(&sph->halo_values));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U) {
+  PetscFunctionBeginUser;
+  PetscCall(VecCreateMPI(sph->comm, NFIELDS * sph->n_owned(), NFIELDS * sph->n_global, U));
+  PetscCall(VecSetBlockSize(*U, NFIELDS));
+  PetscCall(PetscObjectSetName((PetscObject)*U, "state"));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
+  const PetscInt left = sph->own_begin, right = sph->n - sph->own_end; // halo particles on each side
+  const PetscScalar *own;
+  PetscFunctionBeginUser;
+  if (sph->size == 1) { // the window is the state itself
+    PetscCall(VecGetArrayRead(U, u));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(PetscLogEventBegin(sph->ev_halo, 0, 0, 0, 0));
+  if (!sph->halo_scatter) { // the halo particles only: the own particles are copied in place
+    std::vector<PetscInt> blocks;
+    for (PetscInt w = 0; w < sph->n; ++w)
+      if (w < sph->own_begin || w >= sph->own_end) blocks.push_back(sph->global_index(w));
+    IS from;
+    PetscCall(ISCreateBlock(PETSC_COMM_SELF, NFIELDS, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &from));
+    PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * (PetscInt)blocks.size(), &sph->halo_values));
+    PetscCall(VecScatterCreate(U, from, sph->halo_values, nullptr, &sph->halo_scatter));
+    PetscCall(ISDestroy(&from));
+    sph->window.resize(NFIELDS * (size_t)sph->n);
+  }
+  PetscCall(VecScatterBegin(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
+  PetscScalar *w = sph->window.data();
+  PetscCall(VecGetArrayRead(U, &own)); // copied while the halo is in flight
+  PetscCall(PetscArraycpy(w + NFIELDS * left, own, NFIELDS * sph->n_owned()));
+  PetscCall(VecRestoreArrayRead(U, &own));
+  PetscCall(VecScatterEnd(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
+  const PetscScalar *h;
+  PetscCall(VecGetArrayRead(sph->halo_values, &h));
+  PetscCall(PetscArraycpy(w, h, NFIELDS * left));
+  PetscCall(PetscArraycpy(w + NFIELDS * sph->own_end, h + NFIELDS * left, NFIELDS * right));
+  PetscCall(VecRestoreArrayRead(sph->halo_values, &h));
+  if (sph->domain_periodic()) { // images across the periodic end sit one period away
+    auto unwrap = [&](PetscInt k) {
+      const PetscInt g = sph->first + k;
+      if (g < 0) w[NFIELDS * k + SX] -= sph->length();
+      else if (g >= sph->n_global) w[NFIELDS * k + SX] += sph->length();
+    };
+    for (PetscInt k = 0; k < left; ++k) unwrap(k);
+    for (PetscInt k = sph->own_end; k < sph->n; ++k) unwrap(k);
+  }
+  *u = w;
+  PetscCall(PetscLogEventEnd(sph->ev_halo, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHRestoreWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
+  PetscFunctionBeginUser;
+  if (sph->size == 1) PetscCall(VecRestoreArrayRead(U, u));
+  else *u = nullptr;
+  PetscFunctionReturn(0);
+}
+
+// Kernel weights pair i and j while r_ij < D_i + D_j, so a particle outside the window can pair
+// with an owned one only if the gap to the window's end is below max D_own + max D (all ranks).
+static PetscErrorCode HaloCoversPairs(SPHContext *sph, const PetscScalar *u, PetscBool *covers) {
+  PetscReal D_own = 0, D_all;
+  PetscFunctionBeginUser;
+  for (PetscInt i = sph->own_begin; i < sph->own_end; ++i) D_own = std::max(D_own, sph->D[i]);
+  PetscCallMPI(MPIU_Allreduce(&D_own, &D_all, 1, MPIU_REAL, MPIU_MAX, sph->comm));
+  const PetscReal reach = D_own + D_all;
+  PetscBool mine = PETSC_TRUE;
+  if (sph->bc_left == BC_HALO && !(u[NFIELDS * sph->own_begin + SX] - u[SX] >= reach)) mine = PETSC_FALSE;
+  if (sph->bc_right == BC_HALO && !(u[NFIELDS * (sph->n - 1) + SX] - u[NFIELDS * (sph->own_end - 1) + SX] >= reach)) mine = PETSC_FALSE;
+  PetscCallMPI(MPIU_Allreduce(&mine, covers, 1, MPIU_BOOL, MPI_LAND, sph->comm));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHGetWindowDerived(SPHContext *sph, Vec U, const PetscScalar **u) {
+  PetscFunctionBeginUser;
+  PetscCall(SPHGetWindow(sph, U, u));
+  PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
+  SPHComputeDerived(sph, *u);
+  PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
+  if (sph->size == 1 || sph->scheme.weights != WEIGHTS_KERNEL) PetscFunctionReturn(0);
+  for (PetscBool covers = PETSC_FALSE;;) {
+    PetscCall(HaloCoversPairs(sph, *u, &covers));
+    if (covers) break;
+    PetscCall(SPHRestoreWindow(sph, U, u));
+    const PetscInt widest = WidestHalo(sph);
+    PetscCheck(sph->halo < widest, sph->comm, PETSC_ERR_PLIB, "The kernel reach exceeds every particle on the other ranks");
+    sph->halo = std::min(2 * sph->halo, widest);
+    PetscCall(PetscInfo(nullptr, "Halo widened to %" PetscInt_FMT " particles (the kernel reach grew)\n", sph->halo));
+    PetscCall(BuildWindow(sph));
+    PetscCall(SPHGetWindow(sph, U, u));
+    SPHComputeDerived(sph, *u);
+  }
+  PetscFunctionReturn(0);
+}
+
+} // namespace csph
