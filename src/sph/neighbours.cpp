@@ -7,9 +7,11 @@
 
 namespace csph {
 
-void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) {
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) { SPHComputeDerived(sph, u, 0, sph->n); }
+
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
-  for (PetscInt i = 0; i < sph->n; ++i) {
+  for (PetscInt i = lo; i < hi; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
     const PetscReal rho = s[SRHO];
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
@@ -22,12 +24,26 @@ void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) {
   }
 }
 
-void SPHFindPairs(SPHContext *sph, const PetscScalar *u) {
+void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet) {
   const PetscInt n = sph->n;
   const bool periodic = sph->periodic();
   const PetscReal L = sph->length();
   std::vector<Pair> &pairs = sph->pairs;
   pairs.clear();
+  if (quiet && !quiet->all && sph->scheme.weights == WEIGHTS_KERNEL) { // non-periodic (SPHFindQuiescent)
+    // the same scan inside each halo window, the same D_max: the pairs with an active particle, in the same order
+    const char *active = quiet->flag.data();
+    for (const Window &h : quiet->halo)
+      for (PetscInt i = h.lo; i < h.hi; ++i) {
+        const PetscReal x_i = u[NFIELDS * i + SX], reach = sph->D[i] + quiet->D_max;
+        for (PetscInt j = i + 1; j < h.hi; ++j) {
+          const PetscReal r = u[NFIELDS * j + SX] - x_i;
+          if (r >= reach) break;
+          if (r < sph->D[i] + sph->D[j] && (active[i] || active[j])) pairs.push_back({i, j, r, j == i + 1});
+        }
+      }
+    return;
+  }
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours only, by construction
     for (PetscInt i = 0; i + 1 < n; ++i) pairs.push_back({i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true});
     if (periodic && n > 1) pairs.push_back({n - 1, 0, u[SX] + L - u[NFIELDS * (n - 1) + SX], true});

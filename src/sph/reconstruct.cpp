@@ -24,14 +24,14 @@ template <> inline PetscReal Limit<LIMITER_MC>(PetscReal a, PetscReal b) {
   return a > 0 ? m : -m;
 }
 
-template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *u) {
+template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
   const PetscInt n = sph->n;
   const bool periodic = sph->periodic();
   const PetscReal *m = sph->m.data(), *p = sph->p.data();
   auto q = [&](PetscInt k, int f) { return f == 2 ? p[k] : u[NFIELDS * k + (f == 0 ? SRHO : SU)]; };
   std::vector<PetscReal> *out[3] = {&sph->dq_rho, &sph->dq_u, &sph->dq_p};
   const PetscReal flatten = sph->scheme.reconstruct_flatten;
-  for (PetscInt i = 0; i < n; ++i) {
+  for (PetscInt i = lo; i < hi; ++i) {
     const bool end = !periodic && (i == 0 || i == n - 1);
     if (end || n < 3) {
       for (int f = 0; f < 3; ++f) (*out[f])[i] = 0;
@@ -57,10 +57,12 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u) {
   const size_t n = (size_t)sph->n;
   for (std::vector<PetscReal> *v : {&sph->dq_rho, &sph->dq_u, &sph->dq_p})
     if (v->size() != n) v->assign(n, 0.0);
-  switch (sph->scheme.limiter) {
-  case LIMITER_MINMOD: Slopes<LIMITER_MINMOD>(sph, u); break;
-  case LIMITER_VANLEER: Slopes<LIMITER_VANLEER>(sph, u); break;
-  case LIMITER_MC: Slopes<LIMITER_MC>(sph, u); break;
+  for (const Window &w : sph->quiet.near) { // the particles of the pairs solved (all of them without skipping)
+    switch (sph->scheme.limiter) {
+    case LIMITER_MINMOD: Slopes<LIMITER_MINMOD>(sph, u, w.lo, w.hi); break;
+    case LIMITER_VANLEER: Slopes<LIMITER_VANLEER>(sph, u, w.lo, w.hi); break;
+    case LIMITER_MC: Slopes<LIMITER_MC>(sph, u, w.lo, w.hi); break;
+    }
   }
 }
 

@@ -13,7 +13,8 @@ namespace csph {
 // in the mass coordinate (m_{i+1/2} = (m_i + m_{i+1})/2, the mass distance between the two centres).
 // The particle's state at its right contact is q_i + dq_i, at its left contact q_i - dq_i. The end
 // particles of a non-periodic chain get dq = 0 (first order, on their boundary side and inside).
-// Needs sph->p (SPHComputeDerived). Recomputed from the state at every RHS: nothing is kept.
+// Needs sph->p (SPHComputeDerived) and sph->quiet (SPHFindQuiescent: slopes on its `near` particles only).
+// Recomputed from the state at every RHS: nothing is kept.
 void SPHReconstruct(SPHContext *sph, const PetscScalar *u);
 
 // The pair states of the nearest-neighbour pair (i, j = i's right neighbour): i's right-contact state

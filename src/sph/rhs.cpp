@@ -59,7 +59,8 @@ template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHCo
   };
   if (Consistent) { // nearest neighbours by construction: no pair list (SPHFindPairs gives the same pairs)
     const PetscInt n = sph->n;
-    for (PetscInt i = 0; i + 1 < n; ++i) pair(i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true);
+    for (const Window &w : sph->quiet.pairs) // the pairs with an active particle (quiescent.hpp)
+      for (PetscInt i = w.lo; i < w.hi; ++i) pair(i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true);
     if (sph->periodic() && n > 1) pair(n - 1, 0, u[SX] + sph->length() - u[NFIELDS * (n - 1) + SX], true);
   } else {
     for (const Pair &pr : sph->pairs) pair(pr.i, pr.j, pr.r, pr.nearest);
@@ -101,7 +102,7 @@ static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const P
 //   transmissive: the end particle's own state, p* = p_b, v* = v_b
 static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
-  if (bc == BC_PERIODIC || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE)) return;
+  if (bc == BC_PERIODIC || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE) || !sph->quiet.end_active[side]) return;
   const PetscInt b = side == 0 ? 0 : sph->n - 1;
   const PetscReal s = side == 0 ? -1.0 : 1.0;
   const PetscReal v_b = u[NFIELDS * b + SU];
@@ -166,10 +167,13 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(VecGetArray(F, &f));
 
   PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
-  SPHComputeDerived(sph, u);
-  if (sph->scheme.weights == WEIGHTS_KERNEL) SPHFindPairs(sph, u); // the consistent weights pair nearest neighbours directly
-  for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin(), acc->end(), 0.0);
-  for (PetscInt i = 0; i < n; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
+  SPHFindQuiescent(sph, u, sph->scheme.skip_quiescent); // what to solve: [0, n) with -sph_skip off
+  for (const Window &w : sph->quiet.halo) {
+    SPHComputeDerived(sph, u, w.lo, w.hi);
+    for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin() + w.lo, acc->begin() + w.hi, 0.0);
+    for (PetscInt i = w.lo; i < w.hi; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
+  }
+  if (sph->scheme.weights == WEIGHTS_KERNEL) SPHFindPairs(sph, u, &sph->quiet); // the consistent weights pair nearest neighbours directly
   PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
 
   PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
@@ -190,7 +194,8 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   const CspmMode cspm = sph->scheme.cspm;
   const bool has_ends = !sph->periodic(), total = sph->scheme.energy == ENERGY_TOTAL;
   const bool contact_motion = sph->scheme.motion == MOTION_CONTACT;
-  for (PetscInt i = 0; i < n; ++i) {
+  SPHQuiescentRates(sph, u, f);
+  for (const Window &w : sph->quiet.active) for (PetscInt i = w.lo; i < w.hi; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
     PetscScalar *fi = f + NFIELDS * i;
     const PetscReal rho = s[SRHO], v = s[SU];

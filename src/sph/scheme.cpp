@@ -70,6 +70,13 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
   PetscCall(PetscOptionsReal("-sph_reconstruct_flatten", "muscl: first order in a compression whose pressure ratio over a particle's "
                              "neighbourhood exceeds this (strong shocks); 0 = never", "", s->reconstruct_flatten, &s->reconstruct_flatten, nullptr));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/(c_i + max_j |v_i - v_j|)", "", s->cfl, &s->cfl, nullptr));
+  PetscBool skip = (PetscBool)(s->skip_quiescent && s->skip_cfl);
+  PetscCall(PetscOptionsBool("-sph_skip", "on|off: skip the work a state does not need (every -sph_skip_* below; the answer is the same to "
+                             "round-off, docs/performance.md)", "", skip, &skip, nullptr));
+  s->skip_quiescent = s->skip_cfl = skip;
+  PetscCall(PetscOptionsBool("-sph_skip_quiescent", "on|off: the RHS solves only the particles a disturbance can reach; the others "
+                             "(uniform states) get rates 0 and dx/dt = u", "", s->skip_quiescent, &s->skip_quiescent, nullptr));
+  PetscCall(PetscOptionsBool("-sph_skip_cfl", "on|off: the CFL bound takes one particle per quiescent stretch", "", s->skip_cfl, &s->skip_cfl, nullptr));
   PetscOptionsEnd();
   PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
              "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
@@ -87,13 +94,14 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
 }
 
 PetscErrorCode SchemeDescribe(const Scheme *s, char *buf, size_t len) {
-  char muscl[64] = "";
+  char muscl[64] = "", skip[64];
   PetscFunctionBeginUser;
   if (s->reconstruct == RECONSTRUCT_MUSCL) std::snprintf(muscl, sizeof(muscl), " limiter=%s flatten=%g", LimiterTypes[s->limiter], (double)s->reconstruct_flatten);
-  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g",
+  std::snprintf(skip, sizeof(skip), "skip_quiescent=%s skip_cfl=%s", s->skip_quiescent ? "on" : "off", s->skip_cfl ? "on" : "off");
+  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g %s",
                 SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy],
                 FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], RiemannTypes[s->riemann], (double)s->riemann_switch,
-                s->riemann_newton, ReconstructModes[s->reconstruct], muscl, (double)s->cfl);
+                s->riemann_newton, ReconstructModes[s->reconstruct], muscl, (double)s->cfl, skip);
   PetscFunctionReturn(0);
 }
 

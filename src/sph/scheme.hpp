@@ -43,6 +43,9 @@ struct Scheme {
   LimiterType limiter = LIMITER_MINMOD;
   PetscReal reconstruct_flatten = 0; // muscl: first order in compressions with p_max/p_min > this over i-1..i+1 (0: never)
   PetscReal cfl = 0.3;            // C, relative to the forward-Euler bound
+  // -sph_skip on|off sets every skip; each has its own switch (docs/performance.md)
+  PetscBool skip_quiescent = PETSC_TRUE; // RHS: solve only the disturbed windows (sph/quiescent.hpp)
+  PetscBool skip_cfl = PETSC_TRUE;       // CFL bound: one particle per quiescent stretch
 };
 
 // Reads -sph_scheme (preset) and then every individual -sph_ option, which overrides the preset.

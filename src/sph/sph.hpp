@@ -7,6 +7,7 @@
 #include <vector>
 #include "riemann/solvers.hpp"
 #include "scene/scene.hpp"
+#include "sph/quiescent.hpp"
 #include "sph/scheme.hpp"
 
 namespace csph {
@@ -36,6 +37,7 @@ struct SPHContext {
   std::vector<PetscReal> vstar_left, vstar_right; // nearest contact velocities (contact motion)
   std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
   std::vector<Pair> pairs;
+  QuiescentWindows quiet; // the particles each evaluation solves (sph/quiescent.hpp)
 
   // run statistics
   PetscInt64 rhs_evals = 0;
@@ -61,9 +63,12 @@ PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]);
 
 // Derived fields of one state: D = m/rho, e, p = (gamma-1) rho e, c (eos.hpp).
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u);
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi); // particles [lo, hi) only
 // Interacting pairs of the state (needs D): nearest neighbours with consistent weights, every
 // pair within r < 2 h_ij = D_i + D_j with kernel weights (distance search, any density ratio).
-void SPHFindPairs(SPHContext *sph, const PetscScalar *u);
+// With quiet (kernel weights, SPHFindQuiescent of this state): only the pairs with an active particle,
+// searched inside the halo, which needs D there only.
+void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet = nullptr);
 
 // Largest stable forward-Euler step times C (CsphStableDtFn): dt <= C min_i D_i / s_i,
 // s_i = c_i + max over i's contacts of |v_i - v_j| (docs/method.md §time step).

@@ -14,23 +14,31 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   const PetscInt n = sph->n;
   PetscFunctionBeginUser;
   PetscCall(VecGetArrayRead(U, &u));
-  SPHComputeDerived(sph, u);
+  // -sph_skip_cfl: a quiescent particle's contacts all have its velocity (dv = 0) and its D/c is the same bits
+  // over its whole stretch, so the stretch's bound is that of any one particle (sph/quiescent.hpp)
+  SPHFindQuiescent(sph, u, sph->scheme.skip_cfl);
+  const QuiescentWindows &q = sph->quiet;
   std::vector<PetscReal> &dv_max = sph->Rrho; // work space: largest |v_i - v_j| over i's contacts
-  std::fill(dv_max.begin(), dv_max.end(), 0.0);
+  for (const Window &w : q.halo) {
+    SPHComputeDerived(sph, u, w.lo, w.hi);
+    std::fill(dv_max.begin() + w.lo, dv_max.begin() + w.hi, 0.0);
+  }
   auto contact = [&](PetscInt i, PetscInt j) {
     const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]);
     dv_max[i] = std::max(dv_max[i], dv);
     dv_max[j] = std::max(dv_max[j], dv);
   };
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
-    for (PetscInt i = 0; i + 1 < n; ++i) contact(i, i + 1);
+    for (const Window &w : q.pairs)
+      for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1);
     if (sph->periodic() && n > 1) contact(n - 1, 0);
   } else {
-    SPHFindPairs(sph, u);
+    SPHFindPairs(sph, u, &q);
     for (const Pair &pr : sph->pairs) contact(pr.i, pr.j);
   }
   // boundary partners: the escape velocity relative to v_b (free), the mirror 2|v_b| (wall)
   for (int side = 0; side < 2 && !sph->periodic(); ++side) {
+    if (!q.end_active[side]) continue; // a quiet end: transmissive, a wall at v_b = 0, no partner (dv = 0)
     const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
     const PetscInt b = side == 0 ? 0 : n - 1;
     const PetscReal v_b = u[NFIELDS * b + SU];
@@ -42,9 +50,26 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     dv_max[b] = std::max(dv_max[b], dv);
   }
   PetscReal dt = PETSC_MAX_REAL;
-  for (PetscInt i = 0; i < n; ++i) {
-    const PetscReal speed = sph->c[i] + dv_max[i];
-    if (speed > 0) dt = std::min(dt, sph->D[i] / speed);
+  auto bound = [&](PetscInt lo, PetscInt hi) {
+    for (PetscInt i = lo; i < hi; ++i) {
+      const PetscReal speed = sph->c[i] + dv_max[i];
+      if (speed > 0) dt = std::min(dt, sph->D[i] / speed);
+    }
+  };
+  PetscInt from = 0;
+  for (const Window &w : q.active) {
+    if (from < w.lo) { // a quiescent stretch: one particle (halos do not reach it, so dv_max is cleared here)
+      SPHComputeDerived(sph, u, from, from + 1);
+      dv_max[from] = 0;
+      bound(from, from + 1);
+    }
+    bound(w.lo, w.hi);
+    from = w.hi;
+  }
+  if (from < n) {
+    SPHComputeDerived(sph, u, from, from + 1);
+    dv_max[from] = 0;
+    bound(from, from + 1);
   }
   PetscCall(VecRestoreArrayRead(U, &u));
   *dt_max = dt < PETSC_MAX_REAL ? sph->scheme.cfl * dt : PETSC_MAX_REAL;

@@ -1,0 +1,128 @@
+// Quiescent stretches of a state for the RHS and the CFL bound (docs/performance.md): a compare-only
+// scan of neighbouring states, and windows widened by the stencil each scheme's rates depend on.
+// References: docs/method.md (pair loop, boundary partners, MUSCL stencil, kernel pair reach); issue 7.
+#include "sph/quiescent.hpp"
+#include "sph/sph.hpp"
+#include <algorithm>
+
+namespace csph {
+
+// Identical evolved state and particle data: the pair solution is p* = p, v* = v to round-off, and
+// D, p, c are the same bits on both sides.
+static inline bool SameState(const SPHContext *sph, const PetscScalar *u, PetscInt i, PetscInt j) {
+  const PetscScalar *a = u + NFIELDS * i, *b = u + NFIELDS * j;
+  return a[SU] == b[SU] && a[SRHO] == b[SRHO] && a[SW] == b[SW] && sph->m[i] == sph->m[j] && sph->gamma[i] == sph->gamma[j];
+}
+
+// An end particle in a uniform state whose boundary partner leaves it at rest (rates 0 to round-off).
+static bool QuietEnd(const SPHContext *sph, const PetscScalar *u, int side) {
+  const PetscInt b = side == 0 ? 0 : sph->n - 1;
+  switch (side == 0 ? sph->bc_left : sph->bc_right) {
+  case BC_TRANSMISSIVE: return true;                   // p* = p_b, v* = v_b
+  case BC_WALL: return u[NFIELDS * b + SU] == 0;        // the mirror state is the state itself, u* = 0 = v_b
+  case BC_FREE: // no partner: only CSPM's sum V_j (p* - p_b) W_x vanishes; the contact form keeps p_b S_b
+    return sph->scheme.free_surface == FREE_SURFACE_NONE && sph->scheme.cspm != CSPM_OFF;
+  default: return false;
+  }
+}
+
+// Appends a window, merging it into the last one when it starts within `gap` of its end.
+static void Append(std::vector<Window> &w, Window a, PetscInt gap) {
+  if (a.lo >= a.hi) return;
+  if (!w.empty() && a.lo <= w.back().hi + gap) w.back().hi = std::max(w.back().hi, a.hi);
+  else w.push_back(a);
+}
+
+void SPHFindQuiescent(SPHContext *sph, const PetscScalar *u, bool enabled) {
+  QuiescentWindows &q = sph->quiet;
+  const PetscInt n = sph->n;
+  const bool kernel = sph->scheme.weights == WEIGHTS_KERNEL, periodic = sph->periodic();
+  const PetscInt k = !kernel && sph->scheme.reconstruct == RECONSTRUCT_MUSCL ? 2 : 1; // neighbours each side the rates read
+  q.active.clear();
+  q.near.clear();
+  q.halo.clear();
+  q.pairs.clear();
+  q.quiescent = 0;
+  q.all = !enabled || n < 4 * k + 2 || (kernel && (sph->scheme.cspm != CSPM_ALL || periodic));
+  if (q.all) {
+    q.active.push_back({0, n});
+    q.near = q.halo = q.active;
+    q.pairs.push_back({0, std::max<PetscInt>(n - 1, 0)});
+    q.end_active[0] = q.end_active[1] = true;
+    return;
+  }
+  auto x = [&](PetscInt i) { return u[NFIELDS * i + SX]; };
+  auto D = [&](PetscInt i) { return sph->m[i] / u[NFIELDS * i + SRHO]; }; // as SPHComputeDerived: the same bits
+  const PetscInt gap = 2 * k + 1; // windows closer than this are merged: their halos never overlap
+
+  // periodic ends: the wrap pair's stencil is kept active (the scan below does not cross the end)
+  const PetscInt end_width = periodic ? k : 1;
+  if (periodic || !QuietEnd(sph, u, 0)) Append(q.active, {0, end_width}, gap);
+  if (!kernel) { // nearest neighbours: a differing edge (e, e + 1) disturbs particles e + 1 - k .. e + k
+    for (PetscInt e = 0; e + 1 < n; ++e)
+      if (!SameState(sph, u, e, e + 1)) Append(q.active, {std::max<PetscInt>(0, e + 1 - k), std::min(n, e + 1 + k)}, gap);
+  } else { // kernel weights: every particle within D_i + D_max of a differing state
+    PetscReal D_max = D(0);
+    std::vector<PetscInt> &edges = q.edges; // each run of identical states touches a differing edge: D_max from their ends
+    edges.clear();
+    for (PetscInt e = 0; e + 1 < n; ++e)
+      if (!SameState(sph, u, e, e + 1)) {
+        edges.push_back(e);
+        D_max = std::max(D_max, std::max(D(e), D(e + 1)));
+      }
+    q.D_max = D_max;
+    for (const PetscInt e : edges) {
+      PetscInt lo = e, hi = std::max(e + 2, q.active.empty() ? 0 : q.active.back().hi);
+      const PetscInt stop = q.active.empty() ? 0 : q.active.back().hi;
+      while (lo > stop && x(e + 1) - x(lo - 1) < D(lo - 1) + D_max) --lo;
+      while (hi < n && x(hi) - x(e) < D(hi) + D_max) ++hi;
+      Append(q.active, {lo, hi}, gap);
+    }
+  }
+  if (periodic || !QuietEnd(sph, u, 1)) Append(q.active, {n - end_width, n}, gap);
+
+  PetscInt n_active = 0;
+  for (const Window &w : q.active) {
+    n_active += w.hi - w.lo;
+    if (!kernel) {
+      Append(q.near, {std::max<PetscInt>(0, w.lo - 1), std::min(n, w.hi + 1)}, 0);
+      Append(q.halo, {std::max<PetscInt>(0, w.lo - k), std::min(n, w.hi + k)}, 0);
+      q.pairs.push_back({std::max<PetscInt>(0, w.lo - 1), std::min(w.hi, n - 1)}); // (lo-1, lo) .. (hi-1, hi)
+    } else { // every partner of an active particle lies within D_i + D_j <= 2 D_max
+      const PetscInt stop = q.halo.empty() ? 0 : q.halo.back().hi;
+      PetscInt lo = w.lo, hi = w.hi;
+      while (lo > stop && x(w.lo) - x(lo - 1) < 2 * q.D_max) --lo;
+      while (hi < n && x(hi) - x(w.hi - 1) < 2 * q.D_max) ++hi;
+      Append(q.halo, {lo, hi}, 0);
+    }
+  }
+  q.quiescent = n - n_active;
+  q.end_active[0] = !q.active.empty() && q.active.front().lo == 0; // a disturbance may have reached a quiet end
+  q.end_active[1] = !q.active.empty() && q.active.back().hi == n;
+  if (kernel) { // pairs of two halo particles that are both quiescent are not solved
+    q.near = q.halo;
+    if ((PetscInt)q.flag.size() != n) q.flag.assign(n, 0);
+    for (const Window &h : q.halo) std::fill(q.flag.begin() + h.lo, q.flag.begin() + h.hi, 0);
+    for (const Window &w : q.active) std::fill(q.flag.begin() + w.lo, q.flag.begin() + w.hi, 1);
+  }
+}
+
+void SPHQuiescentRates(const SPHContext *sph, const PetscScalar *u, PetscScalar *f) {
+  const QuiescentWindows &q = sph->quiet;
+  if (q.all) return;
+  auto fill = [&](PetscInt lo, PetscInt hi) {
+    for (PetscInt i = lo; i < hi; ++i) {
+      PetscScalar *fi = f + NFIELDS * i;
+      fi[SX] = u[NFIELDS * i + SU];
+      fi[SU] = fi[SRHO] = fi[SW] = 0;
+    }
+  };
+  PetscInt from = 0;
+  for (const Window &w : q.active) {
+    fill(from, w.lo);
+    from = w.hi;
+  }
+  fill(from, sph->n);
+}
+
+} // namespace csph
