@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Throughput of the RHS: particle-RHS evaluations per second and seconds per step against n, per
-pair solver and scheme, serial; peak memory per particle (max RSS). Writes
+pair solver and scheme, serial, with -sph_skip off (the pair loop itself, not what a scene lets it skip); peak
+memory per particle (max RSS). Writes
 bench/results/throughput.csv. A baseline for the performance issue (docs/performance.md).
 Usage: /usr/bin/python3 bench/throughput.py [--max-n 1e6]"""
 import argparse
@@ -25,7 +26,7 @@ while n <= args.max_n:
     refine = n / 450.0  # toro1 has 450 particles at refine 1
     steps = max(5, int(2e6 / n))
     for name, opts in CASES:
-        cmd = ["/usr/bin/time", "-v", T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % refine, "-ts_adapt_type", "none", "-ts_dt", "1e-6",
+        cmd = ["/usr/bin/time", "-v", T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % refine, "-sph_skip", "off", "-ts_adapt_type", "none", "-ts_dt", "1e-6",
                "-ts_max_steps", str(steps)] + opts
         proc = subprocess.run(cmd, capture_output=True, text=True)
         s = T.summary(proc.stdout)
