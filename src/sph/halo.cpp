@@ -8,7 +8,7 @@ namespace csph {
 
 // Halo needed by the pair states: one neighbour per side for first order, two with MUSCL (the
 // slopes of the contact's two particles use their own neighbours). Kernel weights start at two and
-// are widened at run time until the halo covers every pair (SPHGetWindowDerived).
+// are widened at run time until the halo covers every pair (SPHEnsureHaloReach).
 static PetscInt MinimumHalo(const Scheme &s) {
   if (s.weights == WEIGHTS_KERNEL) return 2;
   return s.reconstruct == RECONSTRUCT_MUSCL ? 2 : 1;
@@ -171,14 +171,11 @@ static PetscErrorCode HaloCoversPairs(SPHContext *sph, const PetscScalar *u, Pet
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SPHGetWindowDerived(SPHContext *sph, Vec U, const PetscScalar **u) {
+PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u) {
   PetscFunctionBeginUser;
-  PetscCall(SPHGetWindow(sph, U, u));
-  PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
-  SPHComputeDerived(sph, *u);
-  PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
   if (sph->size == 1 || sph->scheme.weights != WEIGHTS_KERNEL) PetscFunctionReturn(0);
   for (PetscBool covers = PETSC_FALSE;;) {
+    SPHComputeDerived(sph, *u); // D of the whole window
     PetscCall(HaloCoversPairs(sph, *u, &covers));
     if (covers) break;
     PetscCall(SPHRestoreWindow(sph, U, u));
@@ -188,7 +185,6 @@ PetscErrorCode SPHGetWindowDerived(SPHContext *sph, Vec U, const PetscScalar **u
     PetscCall(PetscInfo(nullptr, "Halo widened to %" PetscInt_FMT " particles (the kernel reach grew)\n", sph->halo));
     PetscCall(BuildWindow(sph));
     PetscCall(SPHGetWindow(sph, U, u));
-    SPHComputeDerived(sph, *u);
   }
   PetscFunctionReturn(0);
 }
