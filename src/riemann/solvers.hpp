@@ -18,6 +18,10 @@ namespace csph {
 // `newton` counts the Dukowicz solves that got Newton corrections (they are also in `dukowicz`).
 struct SolveCounts {
   PetscInt64 acoustic = 0, dukowicz = 0, exact = 0, trrs = 0, newton = 0;
+  SolveCounts &operator+=(const SolveCounts &o) {
+    acoustic += o.acoustic, dukowicz += o.dukowicz, exact += o.exact, trrs += o.trrs, newton += o.newton;
+    return *this;
+  }
 };
 
 // newton: Newton corrections of the exact pressure function applied to the Dukowicz estimate of a

@@ -55,6 +55,8 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE,
                                     &sph->vstar_left, &sph->vstar_right})
     v->assign((size_t)sph->n, 0.0);
+  sph->p_contact.assign((size_t)sph->n + 1, 0.0);
+  sph->v_contact.assign((size_t)sph->n + 1, 0.0);
   sph->pairs.reserve(4 * (size_t)sph->n);
   PetscCall(VecScatterDestroy(&sph->halo_scatter)); // rebuilt on the next exchange
   PetscCall(VecDestroy(&sph->halo_values));
@@ -83,6 +85,8 @@ PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const ParticleSet &ps
   PetscCall(BuildWindow(sph));
   PetscCall(PetscLogEventRegister("SPHRHS", TS_CLASSID, &sph->ev_rhs));
   PetscCall(PetscLogEventRegister("SPHHalo", TS_CLASSID, &sph->ev_halo));
+  PetscCall(PetscLogEventRegister("SPHStableDt", TS_CLASSID, &sph->ev_stable_dt));
+  PetscCall(PetscLogEventRegister("SPHStateCheck", TS_CLASSID, &sph->ev_check));
   PetscCall(PetscLogEventRegister("SPHNeighbours", TS_CLASSID, &sph->ev_neighbours));
   PetscCall(PetscLogEventRegister("SPHPairRiemann", TS_CLASSID, &sph->ev_pairs));
   PetscCall(PetscLogEventRegister("SPHCSPM", TS_CLASSID, &sph->ev_cspm));

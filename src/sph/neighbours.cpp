@@ -4,24 +4,33 @@
 #include "physics/eos.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
+#include <cmath>
 
 namespace csph {
 
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) { SPHComputeDerived(sph, u, 0, sph->n); }
 
-void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
-  const bool total = sph->scheme.energy == ENERGY_TOTAL;
+// Written for the vectoriser: restrict pointers, the energy variable a template parameter.
+template <bool Total>
+static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict gamma, PetscReal *__restrict D,
+                    PetscReal *__restrict e, PetscReal *__restrict p, PetscReal *__restrict c, PetscInt lo, PetscInt hi) {
   for (PetscInt i = lo; i < hi; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
     const PetscReal rho = s[SRHO];
-    const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-    sph->D[i] = sph->m[i] / rho;
-    sph->e[i] = e;
+    const PetscReal e_i = Total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
+    D[i] = m[i] / rho;
+    e[i] = e_i;
     // a cold state may carry round-off-negative e: no tension in a gas (the state check
-    // rejects a genuinely negative energy)
-    sph->p[i] = std::max(0.0, eos_pressure(sph->gamma[i], rho, e));
-    sph->c[i] = eos_sound_speed(sph->gamma[i], rho, sph->p[i]);
+    // rejects a genuinely negative energy); p = 0 gives c = 0 (eos.hpp)
+    const PetscReal p_i = std::max(0.0, eos_pressure(gamma[i], rho, e_i));
+    p[i] = p_i;
+    c[i] = std::sqrt(gamma[i] * p_i / rho);
   }
+}
+
+void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
+  if (sph->scheme.energy == ENERGY_TOTAL) Derived<true>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->e.data(), sph->p.data(), sph->c.data(), lo, hi);
+  else Derived<false>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->e.data(), sph->p.data(), sph->c.data(), lo, hi);
 }
 
 void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet) {

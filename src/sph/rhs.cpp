@@ -1,5 +1,6 @@
 // RHS of the contact SPH (method.md §h): one Riemann solution per interacting pair, accumulated
-// into density, velocity and energy rates, with or without CSPM normalisation (paper eqs. 4-6, 10-12).
+// into density, velocity and energy rates, with or without CSPM normalisation (paper eqs. 4-6, 10-12);
+// for the consistent weights (§k) in contact form: the contacts' solutions first, then the rates.
 // References: Parshikov & Medin, JCP 180 (2002); Xu, Tang & Zhang (2006); Chen et al. (1999); docs/method.md.
 #include "physics/eos.hpp"
 #include "physics/kernel.hpp"
@@ -16,29 +17,22 @@ namespace csph {
 // W_x,ji = -W'. Accumulated per particle, with V_j = D_j:
 //   B = sum V_j (x_j - x_i) W_x, S = sum V_j W_x, Rrho = sum V_j (v* - v_i) W_x,
 //   P = sum V_j p* W_x, Re = sum V_j p* (v* - v_i) W_x, RE = sum V_j p* v* W_x.
-// Muscl: the pair states are the reconstructed contact states of reconstruct.hpp (consistent scheme:
-// every pair is a nearest-neighbour pair), else the particles' own states.
-template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
+// Kernel weights (the paper and contact schemes): the pairs of SPHFindPairs, the particles' own states.
+template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
   PetscReal *vstar_left = sph->vstar_left.data(), *vstar_right = sph->vstar_right.data();
   const PetscReal sw = sph->scheme.riemann_switch;
   const PetscInt newton = sph->scheme.riemann_newton;
   SolveCounts counts;
-  PetscInt64 fallbacks = 0;
-  auto pair = [&](PetscInt i, PetscInt j, PetscReal r, bool nearest) {
-    const PetscReal v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
-    PairState L, R;
-    if (Muscl) {
-      if (!SPHReconstructedPair(sph, u, i, j, &L, &R)) ++fallbacks;
-    } else {
-      L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
-      R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
-    }
+  for (const Pair &pr : sph->pairs) {
+    const PetscInt i = pr.i, j = pr.j;
+    const PetscReal r = pr.r, v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
+    const PairState L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
+    const PairState R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
-    // W'(r_ij, h_ij), or the consistent weight -1/(2 D_i D_j) that makes 2 V_i V_j |W'| = 1 (§k)
-    const PetscReal dW = Consistent ? -0.5 / (D[i] * D[j]) : kernel_dw(r, 0.5 * (D[i] + D[j]));
+    const PetscReal dW = kernel_dw(r, 0.5 * (D[i] + D[j]));     // W'(r_ij, h_ij)
     const PetscReal w_i = D[j] * dW, w_j = -D[i] * dW; // V_j W_x,ij and V_i W_x,ji
     B[i] += w_i * r;
     B[j] -= w_j * r;
@@ -52,34 +46,100 @@ template <RiemannType T, bool Consistent, bool Muscl> static void PairLoop(SPHCo
     Re[j] += w_j * p_star * (v_star - v_j);
     RE[i] += w_i * p_star * v_star;
     RE[j] += w_j * p_star * v_star;
-    if (nearest) {
+    if (pr.nearest) {
       vstar_right[i] = v_star;
       vstar_left[j] = v_star;
     }
-  };
-  if (Consistent) { // nearest neighbours by construction: no pair list (SPHFindPairs gives the same pairs)
-    const PetscInt n = sph->n;
-    for (const Window &w : sph->quiet.pairs) // the pairs with an active particle (quiescent.hpp)
-      for (PetscInt i = w.lo; i < w.hi; ++i) pair(i, i + 1, u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX], true);
-    if (sph->periodic() && n > 1) pair(n - 1, 0, u[SX] + sph->length() - u[NFIELDS * (n - 1) + SX], true);
-  } else {
-    for (const Pair &pr : sph->pairs) pair(pr.i, pr.j, pr.r, pr.nearest);
   }
-  sph->solves.acoustic += counts.acoustic;
-  sph->solves.dukowicz += counts.dukowicz;
-  sph->solves.exact += counts.exact;
-  sph->solves.trrs += counts.trrs;
-  sph->solves.newton += counts.newton;
+  sph->solves += counts;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Consistent weights (method.md §k): each particle i has two contacts, k = i (with i-1) on its left
+// and k = i+1 (with i+1) on its right; contacts 0 and n are the boundary partners' (or the periodic
+// wrap contact). The pair solutions go to p_contact[k], v_contact[k]; no pair sums are accumulated.
+// Muscl: the pair states are the reconstructed contact states of reconstruct.hpp.
+template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
+  const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
+  PetscReal *p_contact = sph->p_contact.data(), *v_contact = sph->v_contact.data();
+  const PetscReal sw = sph->scheme.riemann_switch;
+  const PetscInt n = sph->n, newton = sph->scheme.riemann_newton;
+  SolveCounts counts;
+  PetscInt64 fallbacks = 0;
+  auto contact = [&](PetscInt i, PetscInt j, PetscInt k) {
+    PairState L, R;
+    if (Muscl) {
+      if (!SPHReconstructedPair(sph, u, i, j, &L, &R)) ++fallbacks;
+    } else {
+      L = {u[NFIELDS * i + SRHO], u[NFIELDS * i + SU], p[i], c[i], gamma[i]};
+      R = {u[NFIELDS * j + SRHO], u[NFIELDS * j + SU], p[j], c[j], gamma[j]};
+    }
+    const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
+    p_contact[k] = star.p_star;
+    v_contact[k] = star.u_star;
+  };
+  for (const Window &w : sph->quiet.pairs) // the pairs with an active particle (quiescent.hpp)
+    for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1, i + 1);
+  if (sph->periodic() && n > 1) {
+    contact(n - 1, 0, n);
+    p_contact[0] = p_contact[n];
+    v_contact[0] = v_contact[n];
+  }
+  sph->solves += counts;
   sph->reconstruct_fallbacks += fallbacks;
 }
 
-template <RiemannType T> static void PairLoopFor(SPHContext *sph, const PetscScalar *u) {
-  if (sph->scheme.weights == WEIGHTS_CONSISTENT) {
-    if (sph->scheme.reconstruct == RECONSTRUCT_MUSCL) PairLoop<T, true, true>(sph, u);
-    else PairLoop<T, true, false>(sph, u);
+// The rates of particle i from its contacts (a = 1 present, 0 absent), the pair sums of §h in
+// closed form with k = V_j W_x = -1/(2 D_i) for the right contact, +1/(2 D_i) for the left one:
+//   S = k (aL - aR), Rrho = k (aL (vL - v) - aR (vR - v)), P = k (aL pL - aR pR),
+//   Re = k (aL pL (vL - v) - aR pR (vR - v)), RE = k (aL pL vL - aR pR vR), B = -k (aL rL + aR rR);
+// eqs. (4)-(6) or, Normalise, the CSPM forms (10)-(12). Interior particles (aL = aR = 1, no CSPM)
+// reduce to Lagrangian Godunov fluxes: drho = rho^2/m (vL - vR), dv = (pL - pR)/m, dE = (pL vL - pR vR)/m.
+template <bool Normalise, bool ContactMotion, bool Total>
+static inline void ContactRates(const PetscScalar *s, PetscReal p_i, PetscReal D_i, PetscReal aL, PetscReal pL, PetscReal vL, PetscReal rL, PetscReal aR,
+                                PetscReal pR, PetscReal vR, PetscReal rR, PetscScalar *fi) {
+  const PetscReal rho = s[SRHO], v = s[SU], k = 0.5 / D_i;
+  const PetscReal Rrho = k * (aL * (vL - v) - aR * (vR - v)), P = k * (aL * pL - aR * pR);
+  const PetscReal Re = k * (aL * pL * (vL - v) - aR * pR * (vR - v));
+  PetscReal drho, dv, de, dE;
+  if (Normalise) {
+    const PetscReal inv_B = -1.0 / (k * (aL * rL + aR * rR)), S = k * (aL - aR);
+    drho = -2.0 * rho * Rrho * inv_B;             // (10)
+    dv = -2.0 / rho * (P - p_i * S) * inv_B;      // (11)
+    de = -2.0 / rho * Re * inv_B;                 // (12)
+    dE = de + v * dv;
   } else {
-    PairLoop<T, false, false>(sph, u); // muscl with kernel weights is refused in SchemeSetFromOptions
+    drho = 2.0 * rho * Rrho;                      // (4)
+    dv = 2.0 / rho * P;                           // (5)
+    de = 2.0 / rho * Re;                          // (6)
+    dE = 2.0 / rho * k * (aL * pL * vL - aR * pR * vR); // (5)+(6): a flux difference, sum m E conserved
   }
+  fi[SX] = ContactMotion ? 0.5 * ((aL ? vL : v) + (aR ? vR : v)) : v; // §k fix A (no contact: own velocity)
+  fi[SU] = dv;
+  fi[SRHO] = drho;
+  fi[SW] = Total ? dE : de;
+}
+
+// Rates of the active own particles [lo, hi) of the consistent scheme; the interior loop has no
+// branch and vectorises, the two end particles take their boundary contacts (and CSPM) apart.
+template <bool ContactMotion, bool Total> static void ContactRatesLoop(const SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi, PetscScalar *f) {
+  const PetscInt n = sph->n, own = sph->own_begin;
+  const PetscReal *p = sph->p.data(), *D = sph->D.data(), *pc = sph->p_contact.data(), *vc = sph->v_contact.data();
+  const bool cspm_ends = sph->scheme.cspm != CSPM_OFF && !sph->periodic(); // consistent + CSPM all is refused
+  auto end = [&](PetscInt i) {
+    const bool left = i == 0, right = i == n - 1;
+    const PetscReal aL = left ? sph->contact_present[0] : 1.0, aR = right ? sph->contact_present[1] : 1.0;
+    const PetscReal rL = left ? D[i] : u[NFIELDS * i + SX] - u[NFIELDS * (i - 1) + SX];
+    const PetscReal rR = right ? D[i] : u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX];
+    if (cspm_ends) ContactRates<true, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vc[i], rL, aR, pc[i + 1], vc[i + 1], rR, f + NFIELDS * (i - own));
+    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vc[i], rL, aR, pc[i + 1], vc[i + 1], rR, f + NFIELDS * (i - own));
+  };
+  if (lo == 0 && hi > 0) end(lo++);
+  const bool last = hi == n && hi > lo;
+  if (last) --hi;
+  for (PetscInt i = lo; i < hi; ++i)
+    ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], 1.0, pc[i], vc[i], 0.0, 1.0, pc[i + 1], vc[i + 1], 0.0, f + NFIELDS * (i - own));
+  if (last) end(n - 1);
 }
 
 static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const PairState &R, SolveCounts &n) {
@@ -100,9 +160,15 @@ static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const P
 //   free:         p* = 0, U* = escape velocity along b->g (Dukowicz curve or exact)
 //   wall:         the mirror state; u* = 0 exactly (the wall is at rest), p* from the pair solver
 //   transmissive: the end particle's own state, p* = p_b, v* = v_b
+// Whether the end on `side` has a contact of its own: a partner, or the periodic wrap (one rank).
+static bool EndContact(const SPHContext *sph, int side) {
+  const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
+  return bc != BC_HALO && !(bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE);
+}
+
 static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
-  if (bc == BC_PERIODIC || bc == BC_HALO || (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE) || !sph->quiet.end_active[side]) return;
+  if (bc == BC_PERIODIC || !EndContact(sph, side) || !sph->quiet.end_active[side]) return;
   const PetscInt b = side == 0 ? 0 : sph->n - 1;
   const PetscReal s = side == 0 ? -1.0 : 1.0;
   const PetscReal v_b = u[NFIELDS * b + SU];
@@ -119,6 +185,12 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   } else {
     p_star = sph->p[b];
     v_star = v_b;
+  }
+  if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // the end contact of ContactRatesLoop
+    const PetscInt k = side == 0 ? 0 : sph->n;
+    sph->p_contact[k] = p_star;
+    sph->v_contact[k] = v_star;
+    return;
   }
   const PetscReal D_b = sph->D[b];
   const PetscReal w = D_b * s * (-0.5 / (D_b * D_b)); // V_g W_x,bg
@@ -173,23 +245,28 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(VecGetArray(F, &f));
 
   PetscCall(PetscLogEventBegin(sph->ev_neighbours, 0, 0, 0, 0));
+  const bool consistent = sph->scheme.weights == WEIGHTS_CONSISTENT;
   SPHFindQuiescent(sph, u, sph->scheme.skip_quiescent); // what to solve: [0, n) with -sph_skip off
   for (const Window &w : sph->quiet.halo) {
     SPHComputeDerived(sph, u, w.lo, w.hi);
+    if (consistent) continue; // contact form: no pair sums
     for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin() + w.lo, acc->begin() + w.hi, 0.0);
     for (PetscInt i = w.lo; i < w.hi; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
   }
-  if (sph->scheme.weights == WEIGHTS_KERNEL) SPHFindPairs(sph, u, &sph->quiet); // the consistent weights pair nearest neighbours directly
+  if (!consistent) SPHFindPairs(sph, u, &sph->quiet); // the consistent weights pair nearest neighbours directly
   PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
 
   PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
   if (sph->scheme.reconstruct == RECONSTRUCT_MUSCL) SPHReconstruct(sph, u);
-  switch (sph->scheme.riemann) {
-  case RIEMANN_ACOUSTIC: PairLoopFor<RIEMANN_ACOUSTIC>(sph, u); break;
-  case RIEMANN_DUKOWICZ: PairLoopFor<RIEMANN_DUKOWICZ>(sph, u); break;
-  case RIEMANN_EXACT: PairLoopFor<RIEMANN_EXACT>(sph, u); break;
-  case RIEMANN_TRRS: PairLoopFor<RIEMANN_TRRS>(sph, u); break;
-  case RIEMANN_AUTO: PairLoopFor<RIEMANN_AUTO>(sph, u); break;
+  const bool muscl = sph->scheme.reconstruct == RECONSTRUCT_MUSCL; // kernel weights with muscl are refused (scheme.cpp)
+  switch (sph->scheme.riemann) { // the solver is chosen here, once per evaluation, not per pair
+#define CSPH_PAIRS(T) (consistent ? (muscl ? ContactLoop<T, true>(sph, u) : ContactLoop<T, false>(sph, u)) : PairLoop<T>(sph, u))
+  case RIEMANN_ACOUSTIC: CSPH_PAIRS(RIEMANN_ACOUSTIC); break;
+  case RIEMANN_DUKOWICZ: CSPH_PAIRS(RIEMANN_DUKOWICZ); break;
+  case RIEMANN_EXACT: CSPH_PAIRS(RIEMANN_EXACT); break;
+  case RIEMANN_TRRS: CSPH_PAIRS(RIEMANN_TRRS); break;
+  case RIEMANN_AUTO: CSPH_PAIRS(RIEMANN_AUTO); break;
+#undef CSPH_PAIRS
   }
   BoundaryPartner(sph, u, 0);
   BoundaryPartner(sph, u, 1);
@@ -197,33 +274,44 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
 
   // method.md §h step 3: CSPM (10)-(12) divides by B_i; the contact form (4)-(6) has B_i = -1
   PetscCall(PetscLogEventBegin(sph->ev_cspm, 0, 0, 0, 0));
-  const CspmMode cspm = sph->scheme.cspm;
-  const bool has_ends = !sph->periodic(), total = sph->scheme.energy == ENERGY_TOTAL;
-  const bool contact_motion = sph->scheme.motion == MOTION_CONTACT;
+  const bool total = sph->scheme.energy == ENERGY_TOTAL, contact_motion = sph->scheme.motion == MOTION_CONTACT;
   SPHQuiescentRates(sph, u, f);
-  for (const Window &w : sph->quiet.active)
-    for (PetscInt i = std::max(w.lo, sph->own_begin); i < std::min(w.hi, sph->own_end); ++i) { // the halo's rates belong to other ranks
-    const PetscScalar *s = u + NFIELDS * i;
-    PetscScalar *fi = f + NFIELDS * (i - sph->own_begin);
-    const PetscReal rho = s[SRHO], v = s[SU];
-    const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
-    PetscReal drho, dv, de, dE;
-    if (normalise) {
-      const PetscReal inv_B = 1.0 / sph->B[i];
-      drho = -2.0 * rho * sph->Rrho[i] * inv_B;                 // (10)
-      dv = -2.0 / rho * (sph->P[i] - sph->p[i] * sph->S[i]) * inv_B; // (11): sum V_j (p* - p_i) W_x
-      de = -2.0 / rho * sph->Re[i] * inv_B;                     // (12)
-      dE = de + v * dv;
-    } else {
-      drho = 2.0 * rho * sph->Rrho[i]; // (4)
-      dv = 2.0 / rho * sph->P[i];      // (5)
-      de = 2.0 / rho * sph->Re[i];     // (6)
-      dE = 2.0 / rho * sph->RE[i];     // (5)+(6): pairwise antisymmetric, conserves sum m E exactly
+  if (consistent) {
+    sph->contact_present[0] = EndContact(sph, 0);
+    sph->contact_present[1] = EndContact(sph, 1);
+    for (const Window &w : sph->quiet.active) { // this rank's own particles: the halo's rates belong to other ranks
+      const PetscInt lo = std::max(w.lo, sph->own_begin), hi = std::min(w.hi, sph->own_end);
+      if (lo >= hi) continue;
+      if (contact_motion) total ? ContactRatesLoop<true, true>(sph, u, lo, hi, f) : ContactRatesLoop<true, false>(sph, u, lo, hi, f);
+      else total ? ContactRatesLoop<false, true>(sph, u, lo, hi, f) : ContactRatesLoop<false, false>(sph, u, lo, hi, f);
     }
-    fi[SX] = contact_motion ? 0.5 * (sph->vstar_left[i] + sph->vstar_right[i]) : v; // §k fix A
-    fi[SU] = dv;
-    fi[SRHO] = drho;
-    fi[SW] = total ? dE : de;
+  } else {
+    const CspmMode cspm = sph->scheme.cspm;
+    const bool has_ends = !sph->periodic();
+    for (const Window &w : sph->quiet.active)
+      for (PetscInt i = std::max(w.lo, sph->own_begin); i < std::min(w.hi, sph->own_end); ++i) { // the halo's rates belong to other ranks
+        const PetscScalar *s = u + NFIELDS * i;
+        PetscScalar *fi = f + NFIELDS * (i - sph->own_begin);
+        const PetscReal rho = s[SRHO], v = s[SU];
+        const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
+        PetscReal drho, dv, de, dE;
+        if (normalise) {
+          const PetscReal inv_B = 1.0 / sph->B[i];
+          drho = -2.0 * rho * sph->Rrho[i] * inv_B;                      // (10)
+          dv = -2.0 / rho * (sph->P[i] - sph->p[i] * sph->S[i]) * inv_B; // (11): sum V_j (p* - p_i) W_x
+          de = -2.0 / rho * sph->Re[i] * inv_B;                          // (12)
+          dE = de + v * dv;
+        } else {
+          drho = 2.0 * rho * sph->Rrho[i]; // (4)
+          dv = 2.0 / rho * sph->P[i];      // (5)
+          de = 2.0 / rho * sph->Re[i];     // (6)
+          dE = 2.0 / rho * sph->RE[i];     // (5)+(6): pairwise antisymmetric, conserves sum m E exactly
+        }
+        fi[SX] = contact_motion ? 0.5 * (sph->vstar_left[i] + sph->vstar_right[i]) : v; // §k fix A
+        fi[SU] = dv;
+        fi[SRHO] = drho;
+        fi[SW] = total ? dE : de;
+      }
   }
   PetscCall(PetscLogEventEnd(sph->ev_cspm, 0, 0, 0, 0));
 

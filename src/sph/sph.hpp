@@ -53,7 +53,9 @@ struct SPHContext {
   // derived per evaluation (work space, sized once)
   std::vector<PetscReal> D, p, c, e;
   std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
-  std::vector<PetscReal> vstar_left, vstar_right; // nearest contact velocities (contact motion)
+  std::vector<PetscReal> vstar_left, vstar_right; // kernel weights: nearest contact velocities (contact motion)
+  std::vector<PetscReal> p_contact, v_contact;    // consistent weights: contact k between particles k-1 and k (n + 1)
+  PetscReal contact_present[2] = {1, 1};          // consistent weights: the end contacts 0 and n exist
   std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
   std::vector<Pair> pairs;
   QuiescentWindows quiet; // the particles each evaluation solves (sph/quiescent.hpp)
@@ -63,7 +65,7 @@ struct SPHContext {
   SolveCounts solves;
   PetscInt64 reconstruct_fallbacks = 0; // muscl pairs that fell back to first order (rho or p <= 0)
 
-  PetscLogEvent ev_rhs = 0, ev_halo = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
+  PetscLogEvent ev_rhs = 0, ev_halo = 0, ev_stable_dt = 0, ev_check = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
 
   PetscReal length() const { return x_right - x_left; }
   bool periodic() const { return bc_left == BC_PERIODIC; } // the window wraps (one rank, periodic domain)

@@ -12,6 +12,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   SPHContext *sph = static_cast<SPHContext *>(ctx);
   const PetscScalar *u;
   PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(sph->ev_stable_dt, 0, 0, 0, 0));
   PetscCall(SPHGetWindow(sph, U, &u));
   PetscCall(SPHEnsureHaloReach(sph, U, &u)); // kernel weights on P ranks: the halo covers every pair
   const PetscInt n = sph->n;
@@ -75,7 +76,24 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   PetscCall(SPHRestoreWindow(sph, U, &u));
   if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &dt, 1, MPIU_REAL, MPIU_MIN, sph->comm));
   *dt_max = dt < PETSC_MAX_REAL ? sph->scheme.cfl * dt : PETSC_MAX_REAL;
+  PetscCall(PetscLogEventEnd(sph->ev_stable_dt, 0, 0, 0, 0));
   PetscFunctionReturn(0);
+}
+
+// Whether every own particle passes the checks below (finite, rho > 0, e >= 0 to round-off, ordered),
+// as one branch-free pass that vectorises: q - q == 0 is false exactly for NaN and infinities.
+static bool AllPhysical(const SPHContext *sph, const PetscScalar *u) {
+  const bool total = sph->scheme.energy == ENERGY_TOTAL;
+  const PetscInt last = std::min(sph->own_end, sph->n - 1); // the domain's last particle has no next one
+  int bad = 0;
+  for (PetscInt i = sph->own_begin; i < sph->own_end; ++i) {
+    const PetscScalar *s = u + NFIELDS * i;
+    const PetscReal kinetic = 0.5 * s[SU] * s[SU];
+    const PetscReal e = total ? s[SW] - kinetic : s[SW], e_tol = total ? 1e-13 * (std::fabs(s[SW]) + kinetic) : 0.0;
+    bad |= !(s[SX] - s[SX] == 0) | !(s[SU] - s[SU] == 0) | !(s[SW] - s[SW] == 0) | !(s[SRHO] > 0) | !(s[SRHO] - s[SRHO] == 0) | !(e >= -e_tol);
+  }
+  for (PetscInt i = sph->own_begin; i < last; ++i) bad |= !(u[NFIELDS * (i + 1) + SX] > u[NFIELDS * i + SX]);
+  return !bad;
 }
 
 // The first failure by particle index, as one rank would find it: non-finite values first (they
@@ -89,14 +107,16 @@ PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscB
   char mine[400] = "";
   double key = PETSC_MAX_REAL; // kind * n_global + global index of this rank's first failure
   PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(sph->ev_check, 0, 0, 0, 0));
   PetscCall(SPHGetWindow(sph, U, &u));
-  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL; ++i)
+  const bool clean = AllPhysical(sph, u); // the usual case, in one pass; the rest finds the failure
+  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL && !clean; ++i)
     for (int q = 0; q < NFIELDS && key == PETSC_MAX_REAL; ++q)
       if (!std::isfinite(u[NFIELDS * i + q])) {
         key = (double)sph->global_index(i);
         PetscCall(PetscSNPrintf(mine, sizeof(mine), "non-finite %s (%g) at particle %" PetscInt_FMT, names[q], (double)u[NFIELDS * i + q], sph->global_index(i)));
       }
-  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL; ++i) {
+  for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL && !clean; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
     const PetscInt g = sph->global_index(i);
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
@@ -125,6 +145,7 @@ PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscB
   }
   *ok = key == PETSC_MAX_REAL ? PETSC_TRUE : PETSC_FALSE;
   if (msg && len) PetscCall(PetscStrncpy(msg, *ok ? "" : mine, len));
+  PetscCall(PetscLogEventEnd(sph->ev_check, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 

@@ -52,6 +52,8 @@ static PetscErrorCode Setup(const Case &c, SPHContext *sph, Vec *U) {
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left,
                                     &sph->vstar_right})
     v->assign(n, 0.0);
+  sph->p_contact.assign(n + 1, 0.0);
+  sph->v_contact.assign(n + 1, 0.0);
   PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * n, U));
   PetscCall(VecGetArray(*U, &u));
   const bool walls = c.bc == BC_WALL;
