@@ -38,7 +38,8 @@ rows = []
 for scene in (scenes if not args.plot_only else []):
     for name in names:
         for r in refines:
-            s, _, proc = T.run(["-scene", scene, "-scene_refine", repr(r)] + INTEGRATORS[name], expect_fail=True)
+            # first-order scheme, as measured in docs/integrators.md
+            s, _, proc = T.run(["-scene", scene, "-scene_refine", repr(r), "-sph_reconstruct", "none"] + INTEGRATORS[name], expect_fail=True)
             row = {"scene": scene, "integrator": name, "refine": r, "n": s.get("n"), "steps": s.get("steps"), "rhs_evals": s.get("rhs_evals"),
                    "rejected": s.get("rejected"), "wall_s": s.get("wall_s"), "l1_rho": s.get("l1_rho"), "l1_u": s.get("l1_u"), "l1_p": s.get("l1_p"),
                    "ok": proc.returncode == 0}

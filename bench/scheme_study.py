@@ -32,7 +32,8 @@ rows = []
 for name, opts in VARIANTS.items():
     for scene in SCENES:
         for r in refines:
-            s, cols, proc = T.run(["-scene", scene, "-scene_refine", str(r)] + opts, csv_out=True, expect_fail=True)
+            # first-order pair states for every variant: the study compares the schemes (docs/method.md)
+            s, cols, proc = T.run(["-scene", scene, "-scene_refine", str(r), "-sph_reconstruct", "none"] + opts, csv_out=True, expect_fail=True)
             plateau = ""
             if scene == "paper32" and cols:
                 sel = [q for x, q in zip(cols["x"], cols["rho"]) if 0.0005 <= abs(x - 0.05) <= 0.0015]

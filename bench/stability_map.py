@@ -85,7 +85,8 @@ def run(name, scene, cfl):
 
 
 def run_uncached(name, scene, cfl):
-    cmd = [T.CSPH, "-scene", scene, "-scene_refine", args.refine, "-sph_cfl", "%.6g" % cfl] + INTEGRATORS[name]
+    # first-order scheme, as measured in docs/stability.md
+    cmd = [T.CSPH, "-scene", scene, "-scene_refine", args.refine, "-sph_cfl", "%.6g" % cfl, "-sph_reconstruct", "none"] + INTEGRATORS[name]
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "final.csv")
         try:

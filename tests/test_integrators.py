@@ -14,7 +14,10 @@ import math
 import re
 import csphtest as T
 
-P32 = ["-scene", "paper32", "-scene_refine", "0.25"]
+# The integrator comparisons run the first-order scheme (the numbers of docs/integrators.md); rk 2a
+# is named wherever a run stands for "the default integrator" of those measurements.
+P32 = ["-scene", "paper32", "-scene_refine", "0.25", "-sph_reconstruct", "none"]
+RK2A = ["-ts_type", "rk", "-ts_rk_type", "2a"]
 T_FINAL = 0.01  # paper32's -ts_max_time
 
 RK = ["1fe", "2a", "2b", "3", "3bs", "4", "5f", "5dp", "5bs", "6vr", "7vr", "8vr"]
@@ -87,7 +90,7 @@ T.below("ARKODE RK4 vs PETSc rk 4, largest relative difference of x,rho,u,p,e (m
 # ---------------------------------------------------------------------------------------------
 print("== 3. a huge initial step, -ts_dt 1 (PETSc clips it to t_final - t = 0.01, 170 x the CFL bound)")
 s_def, out_def = runs["-ts_type rk -ts_rk_type 2a"]
-s, _, _ = T.run(P32 + ["-ts_dt", "1"])
+s, _, _ = T.run(P32 + RK2A + ["-ts_dt", "1"])
 T.above("rk/2a (sphcfl): rejected steps", s["rejected"], 0)
 T.check("rk/2a reaches t_final", abs(s["t"] - T_FINAL) < 1e-12)
 T.below("rk/2a: |L1(rho) / L1(default dt) - 1|", abs(s["l1_rho"] / s_def["l1_rho"] - 1), 0.01)
@@ -137,7 +140,7 @@ T.check("ssp rks3 with a non-square -ts_ssp_nstages: exit 1 naming the option", 
 # rho_ref|) / amplitude; its round-off floor is ~4e-13 (measured with rk 5dp).
 print("== 4. temporal order, acoustic wave, fixed steps")
 AMP = 1e-2
-ACOUSTIC = ["-scene", "acoustic", "-sph_riemann", "acoustic", "-scene_acoustic", "%g,0.1" % AMP, "-ts_adapt_type", "none"]
+ACOUSTIC = ["-scene", "acoustic", "-sph_riemann", "acoustic", "-scene_acoustic", "%g,0.1" % AMP, "-ts_adapt_type", "none", "-sph_reconstruct", "none"]
 _, ref, _ = T.run(ACOUSTIC + ["-ts_type", "rk", "-ts_rk_type", "4", "-ts_dt", "5e-5"], csv_out=True)
 
 
@@ -179,7 +182,7 @@ print("skipped: rk 5f 5dp 5bs 6vr 7vr 8vr and the 4th- to 8th-order ARKODE table
 
 # --- save-and-retry (TSSSP, euler): a step that leaves the physical states is redone from the last
 # good state with half the step; toro3 with rks3 at C = 2.5 (x the SSP coefficient 6) needs it
-s, _, _ = T.run(["-scene", "toro3", "-scene_refine", "0.5", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-sph_cfl", "2.5"])
+s, _, _ = T.run(["-scene", "toro3", "-scene_refine", "0.5", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-sph_cfl", "2.5", "-sph_reconstruct", "none"])
 T.above("ssp rks3 at CFL 2.5 on toro3: steps retried by save-and-retry", s["rejected"], 0)
 T.below("ssp rks3 at CFL 2.5 on toro3: finishes with L1(rho) (measured 0.098)", s["l1_rho"], 0.12)
 

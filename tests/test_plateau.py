@@ -13,8 +13,10 @@ def plateau(cols):
     return sum(sel) / len(sel), len(sel)
 
 
-for scheme, tol in (("consistent", 0.01), ("paper", None), ("contact", None)):
-    _, cols, _ = T.run(["-scene", "paper32", "-scene_refine", "4", "-sph_scheme", scheme], csv_out=True)
+# the literal formulations' plateau error does not depend on the integrator: they run rk 2a (as
+# measured in docs/method.md, and cheaper than the default rk 3bs)
+for scheme, tol, extra in (("consistent", 0.01, []), ("paper", None, ["-ts_rk_type", "2a"]), ("contact", None, ["-ts_rk_type", "2a"])):
+    _, cols, _ = T.run(["-scene", "paper32", "-scene_refine", "4", "-sph_scheme", scheme] + extra, csv_out=True)
     rho, n = plateau(cols)
     dev = rho / RHO_STAR - 1
     print("paper32 refine 4, scheme %s: plateau rho = %.5f over %d particles (exact %.5f, %+.2f%%)" % (scheme, rho, n, RHO_STAR, 100 * dev))
