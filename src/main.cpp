@@ -12,9 +12,9 @@ static const char help[] =
   "         shocks) | paper (CSPM everywhere, the seed paper) | contact (the original algorithm).\n"
   "Solvers: -sph_riemann auto (acoustic for weak pairs, sigma < -sph_riemann_switch, Dukowicz's\n"
   "         non-iterative two-shock solver elsewhere) | acoustic | dukowicz | exact (Toro).\n"
-  "Time:    PETSc TS, default -ts_type rk -ts_rk_type 2a (Heun = SSP-RK2) with the sphcfl adaptor:\n"
-  "         dt <= C min D_i/(c_i + max|v_i - v_j|), C = -sph_cfl (default 0.3). Recommended: rk 2a or\n"
-  "         3bs, or -ts_type ssp -ts_ssp_type rks3; -ts_adapt_type none -ts_dt DT for a fixed step.\n"
+  "Time:    PETSc TS, default -ts_type rk -ts_rk_type 3bs (Bogacki-Shampine) with the sphcfl adaptor:\n"
+  "         dt <= C min D_i/(c_i + max|v_i - v_j|), C = -sph_cfl (default 0.3). MUSCL pair states\n"
+  "         need it at shocks (docs/accuracy.md); -ts_adapt_type none -ts_dt DT: a fixed step.\n"
   "Output:  -final_csv FILE (x,rho,u,p,e and the exact solution), one summary line at the end.\n"
   "Example: csph -scene paper32 -final_csv paper32.csv\n\n";
 
@@ -331,7 +331,7 @@ static PetscErrorCode Run(RunCtx &run) {
   PetscCall(TSSetApplicationContext(ts, &run));
   PetscCall(TSSetProblemType(ts, TS_NONLINEAR));
   PetscCall(TSSetType(ts, TSRK));
-  PetscCall(TSRKSetType(ts, TSRK2A));
+  PetscCall(TSRKSetType(ts, TSRK3BS)); // third order: MUSCL pays at strong shocks only with it (docs/accuracy.md)
   PetscCall(TSSetRHSFunction(ts, nullptr, SPHRHSFunction, &sph));
   PetscCall(TSSetSolution(ts, U));
   PetscCall(TSSetExactFinalTime(ts, TS_EXACTFINALTIME_MATCHSTEP));

@@ -1,6 +1,7 @@
-# Every shipped scene is a test with its expected figures (default scheme, refine 1). Bounds are
-# the measured values (docs/scenes.md) plus a margin of about 5%; conservation bounds hold to
-# round-off where the scheme conserves (free and periodic ends, consistent scheme, total energy).
+# Every shipped scene is a test with its expected figures (the defaults: consistent scheme, MUSCL
+# pair states, rk 3bs; refine 1). Bounds are the measured values (docs/scenes.md) plus a margin of
+# about 5%; conservation bounds hold to round-off where the scheme conserves (free and periodic
+# ends, consistent scheme, total energy).
 set(CHECK_RUN /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run.py)
 set(CONSERVED --expect dmass<1e-13 --expect dmomentum<1e-12 --expect denergy<1e-12)
 
@@ -10,19 +11,19 @@ function(csph_scene_test scene)
 endfunction()
 
 #                scene          expected figures (measured: see docs/scenes.md)
-csph_scene_test(paper31       --expect l1_rho<0.0028 ${CONSERVED})
-csph_scene_test(paper31-mbar  --expect l1_rho<0.0068 --expect l1_p<0.025 ${CONSERVED})
-csph_scene_test(paper32       --expect l1_rho<0.0170 --expect l1_p<0.0020 ${CONSERVED})
-csph_scene_test(paper32-mbar  --expect l1_rho<0.0090 ${CONSERVED})
-csph_scene_test(paper33       --expect l1_rho<0.0036 ${CONSERVED})
-csph_scene_test(paper33-mbar  --expect l1_rho<0.0070 ${CONSERVED})
-csph_scene_test(toro1         --expect l1_rho<0.0068 --expect l1_u<0.0125 --expect dmass<1e-13)
-csph_scene_test(toro2         --expect l1_rho<0.0044 --expect dmomentum<1e-12)
-csph_scene_test(toro3         --expect l1_rho<0.0142 --expect dmass<1e-13)
-csph_scene_test(toro4         --expect l1_rho<0.0147 --expect dmass<1e-13)
-csph_scene_test(toro5         --expect l1_rho<0.045 --expect dmass<1e-13)
-csph_scene_test(noh           --expect l1_rho<0.029 ${CONSERVED})
-csph_scene_test(acoustic      --expect l1_rho<6.3e-6 ${CONSERVED})
+csph_scene_test(paper31       --expect l1_rho<0.00146 ${CONSERVED})
+csph_scene_test(paper31-mbar  --expect l1_rho<0.00227 --expect l1_p<0.0057 ${CONSERVED})
+csph_scene_test(paper32       --expect l1_rho<0.0120 --expect l1_p<0.00065 ${CONSERVED})
+csph_scene_test(paper32-mbar  --expect l1_rho<0.0037 ${CONSERVED})
+csph_scene_test(paper33       --expect l1_rho<0.00205 ${CONSERVED})
+csph_scene_test(paper33-mbar  --expect l1_rho<0.00193 ${CONSERVED})
+csph_scene_test(toro1         --expect l1_rho<0.00144 --expect l1_u<0.0035 --expect dmass<1e-13)
+csph_scene_test(toro2         --expect l1_rho<0.0013 --expect dmomentum<1e-12)
+csph_scene_test(toro3         --expect l1_rho<0.0085 --expect dmass<1e-13)
+csph_scene_test(toro4         --expect l1_rho<0.0115 --expect dmass<1e-13)
+csph_scene_test(toro5         --expect l1_rho<0.0198 --expect dmass<1e-13)
+csph_scene_test(noh           --expect l1_rho<0.0255 ${CONSERVED})
+csph_scene_test(acoustic      --expect l1_rho<2.64e-7 ${CONSERVED})
 
 # Claims of docs/method.md, each a Python test script printing its numbers.
 foreach(script plateau free_surface convergence conservation bad_input integrators output accuracy)

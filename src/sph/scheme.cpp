@@ -23,21 +23,22 @@ static void ApplyPreset(SchemePreset preset, Scheme *s) {
   switch (preset) {
   case SCHEME_PAPER: // the seed's modified contact algorithm: CSPM everywhere + vacuum partner
     s->cspm = CSPM_ALL; s->motion = MOTION_PARTICLE; s->weights = WEIGHTS_KERNEL;
-    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_INTERNAL;
+    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_INTERNAL; s->reconstruct = RECONSTRUCT_NONE;
     break;
   case SCHEME_CONTACT: // Parshikov's original contact algorithm
     s->cspm = CSPM_OFF; s->motion = MOTION_PARTICLE; s->weights = WEIGHTS_KERNEL;
-    s->free_surface = FREE_SURFACE_NONE; s->energy = ENERGY_INTERNAL;
+    s->free_surface = FREE_SURFACE_NONE; s->energy = ENERGY_INTERNAL; s->reconstruct = RECONSTRUCT_NONE;
     break;
   case SCHEME_CONSISTENT: // method.md §k fix A + B: a Lagrangian Godunov scheme, conservative
     s->cspm = CSPM_OFF; s->motion = MOTION_CONTACT; s->weights = WEIGHTS_CONSISTENT;
-    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_TOTAL;
+    s->free_surface = FREE_SURFACE_PARTNER; s->energy = ENERGY_TOTAL; s->reconstruct = RECONSTRUCT_MUSCL; // docs/accuracy.md "Default"
     break;
   }
 }
 
 PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
   PetscEnum preset = (PetscEnum)s->preset;
+  PetscBool reconstruct_set = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Contact SPH scheme (method.md, docs/method.md)", "");
   PetscCall(PetscOptionsEnum("-sph_scheme", "Preset: paper (CSPM all, particle motion, kernel weights, partner, internal e), "
@@ -62,15 +63,18 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
                              s->riemann_switch, &s->riemann_switch, nullptr));
   PetscCall(PetscOptionsInt("-sph_riemann_newton", "auto, dukowicz: Newton corrections (0, 1, 2) of the exact pressure function on "
                             "shock + rarefaction pairs, started from the Dukowicz value", "", s->riemann_newton, &s->riemann_newton, nullptr));
-  PetscCall(PetscOptionsEnum("-sph_reconstruct", "Pair states: the particles' own states (none, first order) or limited linear extrapolation "
-                             "of rho, u, p to the contact (muscl)", "", ReconstructModes, (PetscEnum)s->reconstruct,
-                             (PetscEnum *)&s->reconstruct, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_reconstruct", "Pair states: limited linear extrapolation of rho, u, p to the contact (muscl, default of the consistent "
+                             "scheme) or the particles' own states (none, first order; the kernel-weight schemes)", "", ReconstructModes, (PetscEnum)s->reconstruct,
+                             (PetscEnum *)&s->reconstruct, &reconstruct_set));
   PetscCall(PetscOptionsEnum("-sph_limiter", "Slope limiter of -sph_reconstruct muscl", "", LimiterTypes, (PetscEnum)s->limiter,
                              (PetscEnum *)&s->limiter, nullptr));
   PetscCall(PetscOptionsReal("-sph_reconstruct_flatten", "muscl: first order in a compression whose pressure ratio over a particle's "
                              "neighbourhood exceeds this (strong shocks); 0 = never", "", s->reconstruct_flatten, &s->reconstruct_flatten, nullptr));
   PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/(c_i + max_j |v_i - v_j|)", "", s->cfl, &s->cfl, nullptr));
   PetscOptionsEnd();
+  // kernel weights (e.g. -sph_weights kernel on the default preset) have no reconstruction: first
+  // order unless muscl is asked for explicitly, which is refused below
+  if (!reconstruct_set && s->weights != WEIGHTS_CONSISTENT) s->reconstruct = RECONSTRUCT_NONE;
   PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
              "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
              "their consistency again and gives wrong strong shocks (docs/method.md, method.md §k); use -sph_cspm off or boundary");

@@ -2,7 +2,7 @@
 """Stress: every shipped scene (options/*.opts) at -scene_refine 0.25 (refine 1 and 16 are in
 bench/stress.py). Each run must finish with a clean state (no NaN/Inf, rho > 0, e >= 0, order kept),
 conserve what the boundaries allow, and meet an L1(rho) bound: the value measured at refine 0.25
-(docs/stability.md) plus 10%. Conservation: free and periodic ends to round-off (summary line);
+with the default scheme (docs/stability.md, column "default") plus 10%. Conservation: free and periodic ends to round-off (summary line);
 transmissive ends by the balance with the end fluxes (momentum p_end t, energy p_end u_end t), which
 is round-off while the end particles keep their state and otherwise the first-order precursor of a
 wave reaching the end particle (<= 1.1e-3 measured at refine 0.25 on toro1/3/4, -> 0 with refinement).
@@ -11,9 +11,9 @@ import os
 import stresslib as S
 from stresslib import T
 
-L1_RHO = {"acoustic": 2.3e-5, "noh": 0.111, "paper31": 0.0062, "paper31-mbar": 0.0178, "paper32": 0.062,
-          "paper32-mbar": 0.032, "paper33": 0.0104, "paper33-mbar": 0.020, "toro1": 0.0195, "toro2": 0.0119,
-          "toro3": 0.0574, "toro4": 0.0507, "toro5": 0.144}
+L1_RHO = {"acoustic": 3.5e-6, "noh": 0.104, "paper31": 0.0048, "paper31-mbar": 0.0076, "paper32": 0.0575,
+          "paper32-mbar": 0.0158, "paper33": 0.0077, "paper33-mbar": 0.0076, "toro1": 0.0058, "toro2": 0.0050,
+          "toro3": 0.0527, "toro4": 0.043, "toro5": 0.1055}  # the default (MUSCL, rk 3bs)
 BALANCE = 2e-3  # transmissive ends, refine 0.25
 
 names = sorted(f[:-5] for f in os.listdir(os.path.join(T.ROOT, "options")) if f.endswith(".opts"))
