@@ -26,11 +26,12 @@ RK2 = ["-ts_type", "rk", "-ts_rk_type", "2a"]
 RK3 = ["-ts_type", "ssp", "-ts_ssp_type", "rks3"]  # SSPRK(9,3): steps of 6 C forward-Euler bounds
 RK3BS = ["-ts_type", "rk", "-ts_rk_type", "3bs"]  # Bogacki-Shampine 3(2): steps of C forward-Euler bounds
 MUSCL = ["-sph_reconstruct", "muscl", "-sph_limiter"]
+FIRST = ["-sph_reconstruct", "none"]  # first order: explicit, since MUSCL + rk 3bs is the default (docs/accuracy.md "Default")
 # name: (options, refinements)
 CONFIGS = {
-    "first rk2a C0.3 (default)": (RK2, (1, 2, 4, 8)),
-    "first rks3 C0.3": (RK3, (1, 2, 4, 8)),
-    "first rk3bs C0.3": (RK3BS, (1, 2, 4, 8)),
+    "first rk2a C0.3 (default)": (FIRST + RK2, (1, 2, 4, 8)),  # the default until issue 6 (name kept for the CSV)
+    "first rks3 C0.3": (FIRST + RK3, (1, 2, 4, 8)),
+    "first rk3bs C0.3": (FIRST + RK3BS, (1, 2, 4, 8)),
     "muscl-minmod rk2a C0.3": (MUSCL + ["minmod"] + RK2, (1, 2, 4, 8)),
     "muscl-minmod rk3bs C0.3": (MUSCL + ["minmod"] + RK3BS, (1, 2, 4, 8)),
     "muscl-minmod rk2a C0.1": (MUSCL + ["minmod"] + RK2 + ["-sph_cfl", "0.1"], (1, 2, 4)),
@@ -40,12 +41,12 @@ CONFIGS = {
     "muscl-mc rks3 C0.3": (MUSCL + ["mc"] + RK3, (1, 2, 4)),
 }
 SCENES = ["toro1", "paper32", "paper33-mbar", "noh"]
-SOLVERS = {
-    "dukowicz": ["-sph_riemann", "dukowicz"],
-    "auto (TRRS), newton 0": ["-sph_riemann", "auto", "-sph_riemann_newton", "0"],
-    "auto, newton 1": ["-sph_riemann", "auto", "-sph_riemann_newton", "1"],
-    "auto, newton 2": ["-sph_riemann", "auto", "-sph_riemann_newton", "2"],
-    "exact": ["-sph_riemann", "exact"],
+SOLVERS = {  # first order, rk 2a (as measured in docs/accuracy.md)
+    "dukowicz": FIRST + RK2 + ["-sph_riemann", "dukowicz"],
+    "auto (TRRS), newton 0": FIRST + RK2 + ["-sph_riemann", "auto", "-sph_riemann_newton", "0"],
+    "auto, newton 1": FIRST + RK2 + ["-sph_riemann", "auto", "-sph_riemann_newton", "1"],
+    "auto, newton 2": FIRST + RK2 + ["-sph_riemann", "auto", "-sph_riemann_newton", "2"],
+    "exact": FIRST + RK2 + ["-sph_riemann", "exact"],
 }
 SOLVER_SCENES = ["toro1", "toro2", "toro3", "toro4", "paper33-mbar", "paper32"]
 # Athena++ (PLM + HLLC) figures quoted in issue 6: (scene, final time, cells, L1(rho))
@@ -198,7 +199,7 @@ def plots(rows, srows):
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
     cases = [("toro1", (0.55, 0.95), "rho"), ("paper32", (0.04, 0.06), "rho"), ("noh", (0.7, 1.3), "rho")]
     for ax, (scene, (x0, x1), q) in zip(axes, cases):
-        for name, opts in (("first rk2a C0.3 (default)", RK2), ("muscl-minmod rks3 C0.3", MUSCL + ["minmod"] + RK3), ("muscl-mc rks3 C0.3", MUSCL + ["mc"] + RK3)):
+        for name, opts in (("first rk2a C0.3 (default)", FIRST + RK2), ("muscl-minmod rks3 C0.3", MUSCL + ["minmod"] + RK3), ("muscl-mc rks3 C0.3", MUSCL + ["mc"] + RK3)):
             _, cols, _ = T.run(["-scene", scene] + opts, csv_out=True)
             xs = [x for x in cols["x"] if x0 <= x <= x1]
             sel = [k for k, x in enumerate(cols["x"]) if x0 <= x <= x1]
