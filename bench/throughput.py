@@ -8,7 +8,7 @@ toro1 scaled to n, a fixed step (1e-6: every wave stays in the middle, the cost 
 `-sph_skip off` where csph has it, so the figure measures the unskipped hot loop. The rate is
 n x RHS evaluations / integration wall time, which includes the integrator's vector updates and
 the CFL bound of every step. Writes bench/results/throughput.csv and docs/figures/throughput.png.
-Usage: /usr/bin/python3 bench/throughput.py [--max-n 1e7] [--ranks 1,2] [--cases default,paper] [--plot-only]"""
+Usage: /usr/bin/python3 bench/throughput.py [--max-n 1e7] [--ranks 1,2] [--cases default,paper] [--out FILE.csv] [--plot-only]"""
 import argparse
 import csv
 import math
@@ -107,7 +107,9 @@ if __name__ == "__main__":
     ap.add_argument("--ranks", default="1,2")
     ap.add_argument("--cases", default=",".join(CASES), help="comma-separated names of CASES")
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--out", default=CSV_OUT, help="CSV file (default bench/results/throughput.csv)")
     args = ap.parse_args()
+    CSV_OUT = args.out
     if args.plot_only:
         with open(CSV_OUT) as f:
             rows = [{k: (v if k == "case" else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]

@@ -66,18 +66,4 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u) {
   }
 }
 
-bool SPHReconstructedPair(const SPHContext *sph, const PetscScalar *u, PetscInt i, PetscInt j, PairState *L, PairState *R) {
-  const PetscReal rho_L = u[NFIELDS * i + SRHO] + sph->dq_rho[i], rho_R = u[NFIELDS * j + SRHO] - sph->dq_rho[j];
-  const PetscReal p_L = sph->p[i] + sph->dq_p[i], p_R = sph->p[j] - sph->dq_p[j];
-  if (rho_L > 0 && rho_R > 0 && p_L > 0 && p_R > 0) {
-    const PetscReal g_L = sph->gamma[i], g_R = sph->gamma[j];
-    *L = {rho_L, u[NFIELDS * i + SU] + sph->dq_u[i], p_L, eos_sound_speed(g_L, rho_L, p_L), g_L};
-    *R = {rho_R, u[NFIELDS * j + SU] - sph->dq_u[j], p_R, eos_sound_speed(g_R, rho_R, p_R), g_R};
-    return true;
-  }
-  *L = {u[NFIELDS * i + SRHO], u[NFIELDS * i + SU], sph->p[i], sph->c[i], sph->gamma[i]};
-  *R = {u[NFIELDS * j + SRHO], u[NFIELDS * j + SU], sph->p[j], sph->c[j], sph->gamma[j]};
-  return false;
-}
-
 } // namespace csph
