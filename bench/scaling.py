@@ -2,7 +2,7 @@
 """MPI scaling of issue 7 (docs/performance.md): strong scaling at n = 1e6 (1 and 2 ranks: the
 speed-up), weak scaling at 1e6 particles per rank, and the communication per step read from
 PETSc's -log_view (the halo exchange's messages and bytes, all reductions), for the default scheme and the kernel-weight paper
-scheme. toro1 scaled to n, a fixed step, `-sph_skip off` where csph has it (all particles work).
+scheme. toro1 scaled to n, its first steps, `-sph_skip off` where csph has it (all particles work).
 Writes bench/results/scaling.csv.
 Usage: /usr/bin/python3 bench/scaling.py [--n 1e6] [--steps 40] [--ranks 1,2]"""
 import argparse
@@ -41,8 +41,7 @@ def halo_traffic(text):
 
 
 def run(n, P, steps, opts):
-    cmd = (T.mpiexec(P) if P > 1 else []) + [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0), "-ts_adapt_type", "none", "-ts_dt", "1e-6",
-                                             "-ts_max_steps", str(steps), "-log_view", "-sph_allow_unused"] + opts
+    cmd = (T.mpiexec(P) if P > 1 else []) + [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0), "-ts_max_steps", str(steps), "-log_view", "-sph_allow_unused"] + opts
     proc = subprocess.run(cmd, capture_output=True, text=True)
     s = T.summary(proc.stdout)
     if not s:

@@ -4,7 +4,7 @@ seconds per step against n = 1e3 ... 1e7, for each pair solver, CSPM mode and sc
 2 MPI ranks; peak memory per particle (max RSS of the largest rank); the fitted exponent of the
 cost per step in n (linear expected).
 
-toro1 scaled to n, a fixed step (1e-6: every wave stays in the middle, the cost is the pair loop's),
+toro1 scaled to n, its first steps (the default CFL-bounded step; the waves stay near the middle),
 `-sph_skip off` where csph has it, so the figure measures the unskipped hot loop. The rate is
 n x RHS evaluations / integration wall time, which includes the integrator's vector updates and
 the CFL bound of every step. Writes bench/results/throughput.csv and docs/figures/throughput.png.
@@ -52,7 +52,7 @@ def measure(max_n, ranks, cases):
             steps = max(5, int(2e6 / n))
             for name in cases:
                 cmd = ["/usr/bin/time", "-v"] + (T.mpiexec(P) if P > 1 else []) + [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0),
-                                                                                    "-ts_adapt_type", "none", "-ts_dt", "1e-6", "-ts_max_steps", str(steps),
+                                                                                    "-ts_max_steps", str(steps),
                                                                                     "-sph_allow_unused"] + unskipped + CASES[name]
                 proc = subprocess.run(cmd, capture_output=True, text=True)
                 s = T.summary(proc.stdout)

@@ -4,24 +4,37 @@
 // References: van Leer (1979); Toro (2009) §13.4 (minmod, van Leer, monotonised central limiters).
 #include "sph/reconstruct.hpp"
 #include "physics/eos.hpp"
+#include <algorithm>
 #include <cmath>
 
 namespace csph {
 
-// Limited slope from the backward and forward slopes a, b (zero at extrema).
+// Limited slope from the backward and forward slopes a, b (zero at extrema). Selects, not branches:
+// the interior loop below vectorises.
 template <LimiterType T> static inline PetscReal Limit(PetscReal a, PetscReal b);
 template <> inline PetscReal Limit<LIMITER_MINMOD>(PetscReal a, PetscReal b) {
-  if (a * b <= 0) return 0;
-  return a > 0 ? std::fmin(a, b) : std::fmax(a, b);
+  return a * b > 0 ? std::copysign(std::fmin(std::fabs(a), std::fabs(b)), a) : 0.0;
 }
 template <> inline PetscReal Limit<LIMITER_VANLEER>(PetscReal a, PetscReal b) {
   const PetscReal ab = a * b;
   return ab > 0 ? 2.0 * ab / (a + b) : 0.0;
 }
 template <> inline PetscReal Limit<LIMITER_MC>(PetscReal a, PetscReal b) {
-  if (a * b <= 0) return 0;
   const PetscReal m = std::fmin(std::fmin(2.0 * std::fabs(a), 2.0 * std::fabs(b)), 0.5 * std::fabs(a + b));
-  return a > 0 ? m : -m;
+  return a * b > 0 ? std::copysign(m, a) : 0.0;
+}
+
+// The slopes of particles [lo, hi), all with both neighbours i - 1, i + 1 (no end, no wrap, no flattening).
+template <LimiterType T>
+static void InteriorSlopes(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict p, PetscReal *__restrict dq_rho,
+                           PetscReal *__restrict dq_u, PetscReal *__restrict dq_p, PetscInt lo, PetscInt hi) {
+  for (PetscInt i = lo; i < hi; ++i) {
+    const PetscReal inv_ma = 2.0 / (m[i - 1] + m[i]), inv_mb = 2.0 / (m[i] + m[i + 1]), half_m = 0.5 * m[i];
+    const PetscScalar *a = u + NFIELDS * (i - 1), *s = u + NFIELDS * i, *b = u + NFIELDS * (i + 1);
+    dq_rho[i] = half_m * Limit<T>((s[SRHO] - a[SRHO]) * inv_ma, (b[SRHO] - s[SRHO]) * inv_mb);
+    dq_u[i] = half_m * Limit<T>((s[SU] - a[SU]) * inv_ma, (b[SU] - s[SU]) * inv_mb);
+    dq_p[i] = half_m * Limit<T>((p[i] - p[i - 1]) * inv_ma, (p[i + 1] - p[i]) * inv_mb);
+  }
 }
 
 template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
@@ -31,6 +44,15 @@ template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *
   auto q = [&](PetscInt k, int f) { return f == 2 ? p[k] : u[NFIELDS * k + (f == 0 ? SRHO : SU)]; };
   std::vector<PetscReal> *out[3] = {&sph->dq_rho, &sph->dq_u, &sph->dq_p};
   const PetscReal flatten = sph->scheme.reconstruct_flatten;
+  if (flatten == 0 && n >= 3) { // the usual case: a branch-free interior, the two ends and the wrap below
+    const PetscInt a = std::max<PetscInt>(lo, 1), b = std::min(hi, n - 1);
+    if (a < b) {
+      InteriorSlopes<T>(u, m, p, sph->dq_rho.data(), sph->dq_u.data(), sph->dq_p.data(), a, b);
+      if (lo < a) Slopes<T>(sph, u, lo, a);
+      if (b < hi) Slopes<T>(sph, u, b, hi);
+      return;
+    }
+  }
   for (PetscInt i = lo; i < hi; ++i) {
     const bool end = !periodic && (i == 0 || i == n - 1);
     if (end || n < 3) {

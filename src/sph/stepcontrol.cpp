@@ -81,7 +81,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
 }
 
 // Whether every own particle passes the checks below (finite, rho > 0, e >= 0 to round-off, ordered),
-// as one branch-free pass that vectorises: q - q == 0 is false exactly for NaN and infinities.
+// as one branch-free pass (q - q == 0 is false exactly for NaN and infinities); the message needs the slow pass.
 static bool AllPhysical(const SPHContext *sph, const PetscScalar *u) {
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
   const PetscInt last = std::min(sph->own_end, sph->n - 1); // the domain's last particle has no next one
