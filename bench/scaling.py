@@ -4,7 +4,7 @@ speed-up), weak scaling at 1e6 particles per rank, and the communication per ste
 PETSc's -log_view (the halo exchange's messages and bytes, all reductions), for the default scheme and the kernel-weight paper
 scheme. toro1 scaled to n, its first steps, `-sph_skip off` where csph has it (all particles work).
 Writes bench/results/scaling.csv.
-Usage: /usr/bin/python3 bench/scaling.py [--n 1e6] [--steps 40] [--ranks 1,2]"""
+Usage: /usr/bin/python3 bench/scaling.py [--n 1e6] [--steps 40] [--ranks 1,2] [--repeat 3]"""
 import argparse
 import os
 import re
@@ -40,6 +40,11 @@ def halo_traffic(text):
     return v[6], v[6] * v[7]
 
 
+def best_of(repeat, n, P, steps, opts):
+    """The run with the smallest wall time of `repeat` (the VM's timings scatter by up to 30%)."""
+    return min((run(n, P, steps, opts) for _ in range(repeat)), key=lambda r: r["wall_s"])
+
+
 def run(n, P, steps, opts):
     cmd = (T.mpiexec(P) if P > 1 else []) + [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0), "-ts_max_steps", str(steps), "-log_view", "-sph_allow_unused"] + opts
     proc = subprocess.run(cmd, capture_output=True, text=True)
@@ -56,6 +61,7 @@ if __name__ == "__main__":
     ap.add_argument("--n", type=float, default=1e6)
     ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--ranks", default="1,2")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per point; the fastest counts")
     args = ap.parse_args()
     unskipped = ["-sph_skip", "off"] if has_option("-sph_skip") else []
     ranks = [int(p) for p in args.ranks.split(",")]
@@ -66,7 +72,7 @@ if __name__ == "__main__":
             for P in ranks:
                 if kind == "weak" and P == 1:
                     continue  # the 1-rank run is the strong series' first
-                r = run(args.n * (P if kind == "weak" else 1), P, args.steps, unskipped + opts)
+                r = best_of(args.repeat, args.n * (P if kind == "weak" else 1), P, args.steps, unskipped + opts)
                 base = base or r
                 r.update({"case": name, "kind": kind, "speedup": base["wall_s"] / r["wall_s"] * (P if kind == "weak" else 1),
                           "efficiency": base["wall_s"] / r["wall_s"] / (1 if kind == "weak" else P),

@@ -108,6 +108,39 @@ PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U) {
   PetscFunctionReturn(0);
 }
 
+// The scatter of the halo particles, built on first use (and after the halo was widened).
+static PetscErrorCode EnsureScatter(SPHContext *sph, Vec U) {
+  PetscFunctionBeginUser;
+  if (sph->halo_scatter) PetscFunctionReturn(0);
+  std::vector<PetscInt> blocks;
+  for (PetscInt w = 0; w < sph->n; ++w)
+    if (w < sph->own_begin || w >= sph->own_end) blocks.push_back(sph->global_index(w));
+  IS from;
+  PetscCall(ISCreateBlock(PETSC_COMM_SELF, NFIELDS, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &from));
+  PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * (PetscInt)blocks.size(), &sph->halo_values));
+  PetscCall(VecScatterCreate(U, from, sph->halo_values, nullptr, &sph->halo_scatter));
+  PetscCall(ISDestroy(&from));
+  sph->window.resize(NFIELDS * (size_t)sph->n);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHGetHalo(SPHContext *sph, Vec U, const PetscScalar **h) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(sph->ev_halo, 0, 0, 0, 0));
+  PetscCall(EnsureScatter(sph, U));
+  PetscCall(VecScatterBegin(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecGetArrayRead(sph->halo_values, h));
+  PetscCall(PetscLogEventEnd(sph->ev_halo, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SPHRestoreHalo(SPHContext *sph, const PetscScalar **h) {
+  PetscFunctionBeginUser;
+  PetscCall(VecRestoreArrayRead(sph->halo_values, h));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
   const PetscInt left = sph->own_begin, right = sph->n - sph->own_end; // halo particles on each side
   const PetscScalar *own;
@@ -117,17 +150,7 @@ PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
     PetscFunctionReturn(0);
   }
   PetscCall(PetscLogEventBegin(sph->ev_halo, 0, 0, 0, 0));
-  if (!sph->halo_scatter) { // the halo particles only: the own particles are copied in place
-    std::vector<PetscInt> blocks;
-    for (PetscInt w = 0; w < sph->n; ++w)
-      if (w < sph->own_begin || w >= sph->own_end) blocks.push_back(sph->global_index(w));
-    IS from;
-    PetscCall(ISCreateBlock(PETSC_COMM_SELF, NFIELDS, (PetscInt)blocks.size(), blocks.data(), PETSC_COPY_VALUES, &from));
-    PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * (PetscInt)blocks.size(), &sph->halo_values));
-    PetscCall(VecScatterCreate(U, from, sph->halo_values, nullptr, &sph->halo_scatter));
-    PetscCall(ISDestroy(&from));
-    sph->window.resize(NFIELDS * (size_t)sph->n);
-  }
+  PetscCall(EnsureScatter(sph, U)); // the halo particles only: the own particles are copied in place
   PetscCall(VecScatterBegin(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
   PetscScalar *w = sph->window.data();
   PetscCall(VecGetArrayRead(U, &own)); // copied while the halo is in flight

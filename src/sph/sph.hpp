@@ -88,6 +88,9 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
 // every pair of the own particles and widens it, exchanging again, when it does not.
 PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u);
 PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u);
+// The halo particles' states alone (P > 1): the left halo's, then the right halo's.
+PetscErrorCode SPHGetHalo(SPHContext *sph, Vec U, const PetscScalar **h);
+PetscErrorCode SPHRestoreHalo(SPHContext *sph, const PetscScalar **h);
 PetscErrorCode SPHRestoreWindow(SPHContext *sph, Vec U, const PetscScalar **u);
 
 // The RHS of method.md §h: TSRHSFunction.

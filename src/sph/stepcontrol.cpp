@@ -81,18 +81,22 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
 }
 
 // Whether every own particle passes the checks below (finite, rho > 0, e >= 0 to round-off, ordered),
-// as one branch-free pass (q - q == 0 is false exactly for NaN and infinities); the message needs the slow pass.
-static bool AllPhysical(const SPHContext *sph, const PetscScalar *u) {
+// as one branch-free pass (q - q == 0 is false exactly for NaN and infinities) over U's own array;
+// next_x: the position of the particle after the last own one (the next rank's first, unwrapped
+// across a periodic end), if has_next. The message needs the slow pass.
+static bool AllPhysical(const SPHContext *sph, const PetscScalar *own, bool has_next, PetscReal next_x) {
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
-  const PetscInt last = std::min(sph->own_end, sph->n - 1); // the domain's last particle has no next one
+  const PetscInt n_own = sph->n_owned();
   int bad = 0;
-  for (PetscInt i = sph->own_begin; i < sph->own_end; ++i) {
-    const PetscScalar *s = u + NFIELDS * i;
+  for (PetscInt i = 0; i < n_own; ++i) {
+    const PetscScalar *s = own + NFIELDS * i;
     const PetscReal kinetic = 0.5 * s[SU] * s[SU];
     const PetscReal e = total ? s[SW] - kinetic : s[SW], e_tol = total ? 1e-13 * (std::fabs(s[SW]) + kinetic) : 0.0;
     bad |= !(s[SX] - s[SX] == 0) | !(s[SU] - s[SU] == 0) | !(s[SW] - s[SW] == 0) | !(s[SRHO] > 0) | !(s[SRHO] - s[SRHO] == 0) | !(e >= -e_tol);
   }
-  for (PetscInt i = sph->own_begin; i < last; ++i) bad |= !(u[NFIELDS * (i + 1) + SX] > u[NFIELDS * i + SX]);
+  for (PetscInt i = 0; i + 1 < n_own; ++i) bad |= !(own[NFIELDS * (i + 1) + SX] > own[NFIELDS * i + SX]);
+  if (has_next) bad |= !(next_x > own[NFIELDS * (n_own - 1) + SX]);
+  if (sph->periodic() && n_own > 1) bad |= !(own[SX] + sph->length() > own[NFIELDS * (n_own - 1) + SX]); // one rank: the wrap
   return !bad;
 }
 
@@ -108,8 +112,18 @@ PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscB
   double key = PETSC_MAX_REAL; // kind * n_global + global index of this rank's first failure
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(sph->ev_check, 0, 0, 0, 0));
-  PetscCall(SPHGetWindow(sph, U, &u));
-  const bool clean = AllPhysical(sph, u); // the usual case, in one pass; the rest finds the failure
+  bool clean; // the usual case, in one pass over U without building the window; the rest finds the failure
+  {
+    const PetscScalar *own, *halo = nullptr;
+    if (sph->size > 1) PetscCall(SPHGetHalo(sph, U, &halo));
+    PetscCall(VecGetArrayRead(U, &own));
+    const bool has_next = sph->own_end < sph->n; // the right halo's first, after the left halo in `halo`
+    const PetscReal shift = sph->domain_periodic() && sph->first + sph->own_end >= sph->n_global ? sph->length() : 0.0;
+    clean = AllPhysical(sph, own, has_next, has_next ? halo[NFIELDS * sph->own_begin + SX] + shift : 0.0);
+    PetscCall(VecRestoreArrayRead(U, &own));
+    if (sph->size > 1) PetscCall(SPHRestoreHalo(sph, &halo));
+  }
+  if (!clean) PetscCall(SPHGetWindow(sph, U, &u));
   for (PetscInt i = sph->own_begin; i < sph->own_end && key == PETSC_MAX_REAL && !clean; ++i)
     for (int q = 0; q < NFIELDS && key == PETSC_MAX_REAL; ++q)
       if (!std::isfinite(u[NFIELDS * i + q])) {
@@ -132,11 +146,11 @@ PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscB
     key = (double)sph->n_global + (double)g;
   }
   const PetscInt last = sph->n - 1; // one rank, periodic: the wrap contact
-  if (key == PETSC_MAX_REAL && sph->periodic() && sph->n > 1 && !(u[SX] + sph->length() > u[NFIELDS * last + SX])) {
+  if (!clean && key == PETSC_MAX_REAL && sph->periodic() && sph->n > 1 && !(u[SX] + sph->length() > u[NFIELDS * last + SX])) {
     key = 2.0 * (double)sph->n_global;
     PetscCall(PetscSNPrintf(mine, sizeof(mine), "particles %" PetscInt_FMT " and 0 crossed across the periodic end", last));
   }
-  PetscCall(SPHRestoreWindow(sph, U, &u));
+  if (!clean) PetscCall(SPHRestoreWindow(sph, U, &u));
   if (sph->size > 1) { // the lowest key wins; its rank says what
     struct { double key; int rank; } in = {key, (int)sph->rank}, out;
     PetscCallMPI(MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, sph->comm));
