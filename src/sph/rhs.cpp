@@ -154,18 +154,18 @@ static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const P
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-// The virtual partner g of an end particle b (method.md §c): at x_g = x_b + s D_b (s = -1 on the
-// left, +1 on the right), V_g = h_bg = r_bg = D_b, so W' = -1/(2 D_b^2) for either weight.
-//   free:         p* = 0, U* = escape velocity along b->g (Dukowicz curve or exact)
-//   wall:         the mirror state; u* = 0 exactly (the wall is at rest), p* from the pair solver
-//   transmissive: the end particle's own state, p* = p_b, v* = v_b
 // Whether the end on `side` has a contact of its own: a partner, or the periodic wrap (one rank).
 static bool EndContact(const SPHContext *sph, int side) {
   const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
   return bc != BC_HALO && !(bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_NONE);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The virtual partner g of an end particle b (method.md §c): at x_g = x_b + s D_b (s = -1 on the
+// left, +1 on the right), V_g = h_bg = r_bg = D_b, so W' = -1/(2 D_b^2) for either weight.
+//   free:         p* = 0, U* = escape velocity along b->g (Dukowicz curve or exact)
+//   wall:         the mirror state; u* = 0 exactly (the wall is at rest), p* from the pair solver
+//   transmissive: the end particle's own state, p* = p_b, v* = v_b
 static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const BCType bc = side == 0 ? sph->bc_left : sph->bc_right;
   if (bc == BC_PERIODIC || !EndContact(sph, side) || !sph->quiet.end_active[side]) return;
