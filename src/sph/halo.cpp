@@ -52,12 +52,12 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
     sph->m[w] = sph->m_all[sph->global_index(w)];
     sph->gamma[w] = sph->gamma_all[sph->global_index(w)];
   }
-  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE,
-                                    &sph->vstar_left, &sph->vstar_right})
-    v->assign((size_t)sph->n, 0.0);
+  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->Rrho}) v->assign((size_t)sph->n, 0.0); // Rrho: also the CFL bound's work space
+  const size_t sums = sph->scheme.weights == WEIGHTS_KERNEL ? (size_t)sph->n : 0; // the contact form keeps no pair sums
+  for (std::vector<PetscReal> *v : {&sph->B, &sph->S, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left, &sph->vstar_right}) v->assign(sums, 0.0);
   sph->p_contact.assign((size_t)sph->n + 1, 0.0);
   sph->v_contact.assign((size_t)sph->n + 1, 0.0);
-  sph->pairs.reserve(4 * (size_t)sph->n);
+  sph->pairs.reserve(4 * sums);
   PetscCall(VecScatterDestroy(&sph->halo_scatter)); // rebuilt on the next exchange
   PetscCall(VecDestroy(&sph->halo_values));
   PetscFunctionReturn(0);
