@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """MPI scaling of issue 7 (docs/performance.md): strong scaling at n = 1e6 (1 and 2 ranks: the
-speed-up), weak scaling at 1e6 particles per rank, and the communication per step read from
+speed-up), weak scaling at 1e6 particles per rank, two independent serial runs at once (the speed-up's
+ceiling on this machine), and the communication per step read from
 PETSc's -log_view (the halo exchange's messages and bytes, all reductions), for the default scheme and the kernel-weight paper
 scheme. toro1 scaled to n, its first steps, `-sph_skip off` where csph has it (all particles work).
 Writes bench/results/scaling.csv.
@@ -56,6 +57,14 @@ def run(n, P, steps, opts):
             "message_bytes": message_bytes, "reductions": logview_total(proc.stdout, "MPI Reductions:")}
 
 
+def two_at_once(n, steps, opts):
+    """Wall times of two independent serial runs started together: how much the two cores slow each
+    other down (memory, the VM) with no communication at all, the ceiling of a 2-rank speed-up."""
+    cmd = [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0), "-ts_max_steps", str(steps), "-sph_allow_unused"] + opts
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    return [T.summary(p.communicate()[0])["wall_s"] for p in procs]
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=float, default=1e6)
@@ -81,4 +90,7 @@ if __name__ == "__main__":
                 print("%-15s %-6s P=%d n=%-9d wall %.3f s  speed-up %.2f  efficiency %.2f  %.0f messages, %.0f bytes, %.1f reductions per step" % (
                     name, kind, P, r["n"], r["wall_s"], r["speedup"], r["efficiency"], r["messages"] / r["steps"], r["bytes_per_step"],
                     r["reductions_per_step"]), flush=True)
+        pair = min((two_at_once(args.n, args.steps, unskipped + opts) for _ in range(args.repeat)), key=max)
+        print("%-15s two serial runs at once, n=%d each: %.3f s and %.3f s (alone %.3f s): ceiling of the speed-up %.2f" % (
+            name, args.n, pair[0], pair[1], base["wall_s"], 2 * base["wall_s"] / max(pair)), flush=True)
     write_csv(os.path.join(HERE, "results", "scaling.csv"), rows)
