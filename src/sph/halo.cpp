@@ -198,9 +198,10 @@ static PetscErrorCode HaloCoversPairs(SPHContext *sph, const PetscScalar *u, Pet
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u) {
+PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u, bool *derived) {
   PetscFunctionBeginUser;
-  if (sph->size == 1 || sph->scheme.weights != WEIGHTS_KERNEL) PetscFunctionReturn(0);
+  *derived = sph->size > 1 && sph->scheme.weights == WEIGHTS_KERNEL;
+  if (!*derived) PetscFunctionReturn(0);
   for (PetscBool covers = PETSC_FALSE;;) {
     SPHComputeDerived(sph, *u); // D of the whole window
     PetscCall(HaloCoversPairs(sph, *u, &covers));

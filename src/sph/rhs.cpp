@@ -240,7 +240,8 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(PetscLogEventBegin(sph->ev_rhs, 0, 0, 0, 0));
   ++sph->rhs_evals;
   PetscCall(SPHGetWindow(sph, U, &u));       // own particles and their halo
-  PetscCall(SPHEnsureHaloReach(sph, U, &u)); // kernel weights on P ranks: the halo covers every pair
+  bool derived; // kernel weights on P ranks: the halo covers every pair (and D, p, c are computed)
+  PetscCall(SPHEnsureHaloReach(sph, U, &u, &derived));
   const PetscInt n = sph->n;
   PetscCall(VecGetArray(F, &f));
 
@@ -248,7 +249,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   const bool consistent = sph->scheme.weights == WEIGHTS_CONSISTENT;
   SPHFindQuiescent(sph, u, sph->scheme.skip_quiescent); // what to solve: [0, n) with -sph_skip off
   for (const Window &w : sph->quiet.halo) {
-    SPHComputeDerived(sph, u, w.lo, w.hi);
+    if (!derived) SPHComputeDerived(sph, u, w.lo, w.hi);
     if (consistent) continue; // contact form: no pair sums
     for (std::vector<PetscReal> *acc : {&sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE}) std::fill(acc->begin() + w.lo, acc->begin() + w.hi, 0.0);
     for (PetscInt i = w.lo; i < w.hi; ++i) sph->vstar_left[i] = sph->vstar_right[i] = u[NFIELDS * i + SU]; // no contact: own velocity
@@ -257,8 +258,8 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(PetscLogEventEnd(sph->ev_neighbours, 0, 0, 0, 0));
 
   PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
-  if (sph->scheme.reconstruct == RECONSTRUCT_MUSCL) SPHReconstruct(sph, u);
   const bool muscl = sph->scheme.reconstruct == RECONSTRUCT_MUSCL; // kernel weights with muscl are refused (scheme.cpp)
+  if (muscl) SPHReconstruct(sph, u);
   switch (sph->scheme.riemann) { // the solver is chosen here, once per evaluation, not per pair
 #define CSPH_PAIRS(T) (consistent ? (muscl ? ContactLoop<T, true>(sph, u) : ContactLoop<T, false>(sph, u)) : PairLoop<T>(sph, u))
   case RIEMANN_ACOUSTIC: CSPH_PAIRS(RIEMANN_ACOUSTIC); break;

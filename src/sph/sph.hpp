@@ -85,9 +85,10 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
 
 // Halo exchange (sph/halo.cpp): the window's state of U (read-only; one rank: U's own array).
 // SPHEnsureHaloReach (kernel weights on P ranks; a no-op otherwise) checks that the halo covers
-// every pair of the own particles and widens it, exchanging again, when it does not.
+// every pair of the own particles and widens it, exchanging again, when it does not; *derived says
+// whether it left D, p, c, e of the whole window computed (so the caller need not compute them again).
 PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u);
-PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u);
+PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u, bool *derived);
 // The halo particles' states alone (P > 1): the left halo's, then the right halo's.
 PetscErrorCode SPHGetHalo(SPHContext *sph, Vec U, const PetscScalar **h);
 PetscErrorCode SPHRestoreHalo(SPHContext *sph, const PetscScalar **h);

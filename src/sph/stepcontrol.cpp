@@ -14,7 +14,8 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(sph->ev_stable_dt, 0, 0, 0, 0));
   PetscCall(SPHGetWindow(sph, U, &u));
-  PetscCall(SPHEnsureHaloReach(sph, U, &u)); // kernel weights on P ranks: the halo covers every pair
+  bool derived; // kernel weights on P ranks: the halo covers every pair (and D, p, c are computed)
+  PetscCall(SPHEnsureHaloReach(sph, U, &u, &derived));
   const PetscInt n = sph->n;
   // -sph_skip_cfl: a quiescent particle's contacts all have its velocity (dv = 0) and its D/c is the same bits
   // over its whole stretch, so the stretch's bound is that of any one particle (sph/quiescent.hpp)
@@ -22,7 +23,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   const QuiescentWindows &q = sph->quiet;
   std::vector<PetscReal> &dv_max = sph->Rrho; // work space: largest |v_i - v_j| over i's contacts
   for (const Window &w : q.halo) {
-    SPHComputeDerived(sph, u, w.lo, w.hi);
+    if (!derived) SPHComputeDerived(sph, u, w.lo, w.hi);
     std::fill(dv_max.begin() + w.lo, dv_max.begin() + w.hi, 0.0);
   }
   auto contact = [&](PetscInt i, PetscInt j) {
