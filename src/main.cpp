@@ -214,7 +214,7 @@ static PetscErrorCode WallPressureIntegrand(TS ts, PetscReal t, Vec U, Vec F, vo
 static PetscErrorCode WriteProfiles(MPI_Comm comm, const std::string &path, const RunCtx &run, Vec U, const Reference *ref) {
   Profiles prof;
   PetscFunctionBeginUser;
-  PetscCall(SPHProfiles(&run.sph, U, run.scene, ref, &prof));
+  PetscCall(SPHProfiles(&run.sph, U, run.scene, ref, true, &prof)); // gathered on rank 0, which writes
   CsvTable t;
   t.names = {"x", "rho", "u", "p", "e", "m", "rho_exact", "u_exact", "p_exact", "e_exact"};
   t.cols = {prof.x, prof.rho, prof.u, prof.p, prof.e, prof.m, prof.rho_exact, prof.u_exact, prof.p_exact, prof.e_exact};
@@ -232,8 +232,11 @@ static std::string Field(bool valid, PetscReal v) {
 // The exact solution on a fine uniform grid over the particles' extent (-sph_exact_csv).
 static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, const Profiles &prof, const Reference &ref) {
   const int npts = 2001;
-  if (prof.x.empty()) return 0; // not rank 0: the profiles are gathered there
-  const PetscReal a = *std::min_element(prof.x.begin(), prof.x.end()), b = *std::max_element(prof.x.begin(), prof.x.end());
+  PetscFunctionBeginUser;
+  PetscReal extent[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}; // min x and -max x over every rank's particles
+  for (const PetscReal x : prof.x) extent[0] = std::min(extent[0], x), extent[1] = std::min(extent[1], -x);
+  PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, extent, 2, MPIU_REAL, MPIU_MIN, comm));
+  const PetscReal a = extent[0], b = -extent[1];
   const PetscReal nan = std::numeric_limits<PetscReal>::quiet_NaN();
   CsvTable t;
   t.names = {"x", "rho", "u", "p", "e"};
@@ -244,7 +247,7 @@ static PetscErrorCode WriteExactCsv(MPI_Comm comm, const std::string &path, cons
     const PetscReal v[5] = {x, r.rho, r.vacuum ? nan : r.u, r.p, r.vacuum ? nan : r.e};
     for (int q = 0; q < 5; ++q) t.cols[q].push_back(v[q]);
   }
-  PetscCall(CsvWriteAtomic(comm, path, t));
+  PetscCall(CsvWriteAtomic(comm, path, t)); // rank 0 writes
   PetscFunctionReturn(0);
 }
 
@@ -305,13 +308,15 @@ static PetscErrorCode Run(RunCtx &run) {
   if (has_h5 && !append) PetscCheck(CsvPathWritable(h5_path), comm, PETSC_ERR_FILE_OPEN, "Cannot write the output file %s (checked before the run)", h5_path);
 
   // particles and the evolved state (from the scene, or from a snapshot)
-  ParticleSet ps;
-  PetscCall(SceneCreateParticles(run.scene, &ps));
   SPHContext &sph = run.sph;
-  PetscCall(SPHSetUp(comm, run.scene, ps, scheme, &sph)); // particles distributed by index over the ranks
+  PetscCall(SPHSetUp(comm, run.scene, scheme, &sph)); // particles distributed by index over the ranks
   Vec U;
   PetscCall(SPHCreateState(&sph, &U));
-  PetscCall(SPHStateFromParticles(&sph, ps, U));
+  {
+    ParticleSet ps; // this rank's particles only, freed once they are in U
+    PetscCall(SceneCreateParticles(run.scene, sph.own_lo, sph.own_hi, &ps));
+    PetscCall(SPHStateFromParticles(&sph, ps, U));
+  }
   SnapshotTime restart_at = {0, 0, 0};
   if (has_restart) {
     PetscInt index, count;
@@ -501,14 +506,10 @@ static PetscErrorCode Run(RunCtx &run) {
   // errors against the exact solution and conservation
   Reference ref;
   ref.setup(run.scene, t_end);
-  Profiles prof;
-  PetscCall(SPHProfiles(&sph, U, run.scene, &ref, &prof));
-  L1Errors l1 = L1FromProfiles(prof, run.scene, &ref); // rank 0 holds the profiles: its errors are the run's
-  {
-    PetscReal v[6] = {(PetscReal)l1.valid, l1.rho, l1.u, l1.p, l1.e, (PetscReal)l1.count};
-    PetscCallMPI(MPI_Bcast(v, 6, MPIU_REAL, 0, comm));
-    l1.valid = v[0] != 0, l1.rho = v[1], l1.u = v[2], l1.p = v[3], l1.e = v[4], l1.count = (PetscInt)v[5];
-  }
+  Profiles prof; // this rank's particles
+  PetscCall(SPHProfiles(&sph, U, run.scene, &ref, false, &prof));
+  L1Errors l1;
+  PetscCall(L1FromProfiles(comm, prof, run.scene, &ref, &l1));
   SolveCounts solves = sph.solves; // every rank's pair solves (the halo's pairs are solved on both sides)
   PetscInt64 fallbacks = sph.reconstruct_fallbacks;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &solves, 5, MPIU_INT64, MPI_SUM, comm));

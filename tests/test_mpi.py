@@ -66,6 +66,8 @@ VARIANTS = [
     ("paper33-mbar -sph_cspm boundary", ["-scene", "paper33-mbar", "-sph_cspm", "boundary", "-scene_refine", "0.5"]),
     ("toro2 ssp rks3", ["-scene", "toro2", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-scene_refine", "0.5"]),
     ("paper31 arkode", ["-scene", "paper31", "-ts_type", "arkode", "-scene_refine", "0.5"]),
+    # every rank builds only its own particles (and its halo's masses): the jitter is a function of the index
+    ("toro1 jittered", ["-scene", "toro1", "-scene_jitter", "0.3,5", "-scene_refine", "0.5"]),
 ]
 for label, args in VARIANTS:
     agree(label, args, ranks=(2,) if "arkode" in label or "contact" in label else (2, 3))

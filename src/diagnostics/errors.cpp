@@ -24,7 +24,7 @@ static PetscErrorCode GatherColumn(const SPHContext *sph, std::vector<PetscReal>
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, Profiles *prof) {
+PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, bool gather, Profiles *prof) {
   const PetscScalar *u;
   const PetscReal nan = std::numeric_limits<PetscReal>::quiet_NaN();
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
@@ -40,8 +40,8 @@ PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, con
     prof->rho.push_back(s[SRHO]);
     prof->u.push_back(s[SU]);
     prof->e.push_back(e);
-    prof->p.push_back((sph->gamma_all[g] - 1) * s[SRHO] * e);
-    prof->m.push_back(sph->m_all[g]);
+    prof->p.push_back((sph->own_gamma(g) - 1) * s[SRHO] * e);
+    prof->m.push_back(sph->own_m(g));
     if (ref) {
       const ReferenceState r = ref->sample(x);
       prof->rho_exact.push_back(r.rho);
@@ -53,41 +53,48 @@ PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, con
     }
   }
   PetscCall(VecRestoreArrayRead(U, &u));
-  for (std::vector<PetscReal> *v : {&prof->x, &prof->rho, &prof->u, &prof->p, &prof->e, &prof->m, &prof->rho_exact, &prof->u_exact, &prof->p_exact, &prof->e_exact})
-    PetscCall(GatherColumn(sph, v));
+  if (gather)
+    for (std::vector<PetscReal> *v : {&prof->x, &prof->rho, &prof->u, &prof->p, &prof->e, &prof->m, &prof->rho_exact, &prof->u_exact, &prof->p_exact, &prof->e_exact})
+      PetscCall(GatherColumn(sph, v));
   PetscFunctionReturn(0);
 }
 
-L1Errors L1FromProfiles(const Profiles &prof, const Scene &scene, const Reference *ref) {
+PetscErrorCode L1FromProfiles(MPI_Comm comm, const Profiles &prof, const Scene &scene, const Reference *ref, L1Errors *out) {
   L1Errors l1;
-  if (!ref) {
-    l1.reason = "no reference solution";
-    return l1;
-  }
+  PetscFunctionBeginUser;
+  if (!ref) l1.reason = "no reference solution";
   const PetscReal a = scene.l1_range_set ? scene.l1_range[0] : -PETSC_MAX_REAL;
   const PetscReal b = scene.l1_range_set ? scene.l1_range[1] : PETSC_MAX_REAL;
-  if (!scene.acoustic && !ref->valid_on(a, b, &l1.reason)) return l1;
-  PetscInt n_u = 0;
+  if (!ref || (!scene.acoustic && !ref->valid_on(a, b, &l1.reason))) { // the same on every rank
+    *out = l1;
+    PetscFunctionReturn(0);
+  }
+  PetscReal sums[6] = {0, 0, 0, 0, 0, 0}; // count, count with a velocity, then |rho|, |p|, |u|, |e| errors
   for (size_t i = 0; i < prof.x.size(); ++i) {
     if (prof.x[i] < a || prof.x[i] > b) continue;
-    ++l1.count;
-    l1.rho += std::fabs(prof.rho[i] - prof.rho_exact[i]);
-    l1.p += std::fabs(prof.p[i] - prof.p_exact[i]);
+    sums[0] += 1;
+    sums[2] += std::fabs(prof.rho[i] - prof.rho_exact[i]);
+    sums[3] += std::fabs(prof.p[i] - prof.p_exact[i]);
     if (std::isnan(prof.u_exact[i])) continue; // exact vacuum: no velocity, no energy
-    ++n_u;
-    l1.u += std::fabs(prof.u[i] - prof.u_exact[i]);
-    l1.e += std::fabs(prof.e[i] - prof.e_exact[i]);
+    sums[1] += 1;
+    sums[4] += std::fabs(prof.u[i] - prof.u_exact[i]);
+    sums[5] += std::fabs(prof.e[i] - prof.e_exact[i]);
   }
+  PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, sums, 6, MPIU_REAL, MPIU_SUM, comm));
+  l1.count = (PetscInt)sums[0];
   if (l1.count == 0) {
     l1.reason = "no particle in the L1 range";
-    return l1;
+    *out = l1;
+    PetscFunctionReturn(0);
   }
+  const PetscInt n_u = (PetscInt)sums[1];
   l1.valid = true;
-  l1.rho /= l1.count;
-  l1.p /= l1.count;
-  l1.u = n_u ? l1.u / n_u : 0;
-  l1.e = n_u ? l1.e / n_u : 0;
-  return l1;
+  l1.rho = sums[2] / l1.count;
+  l1.p = sums[3] / l1.count;
+  l1.u = n_u ? sums[4] / n_u : 0;
+  l1.e = n_u ? sums[5] / n_u : 0;
+  *out = l1;
+  PetscFunctionReturn(0);
 }
 
 } // namespace csph

@@ -20,8 +20,10 @@ struct Profiles {
   std::vector<PetscReal> rho_exact, u_exact, p_exact, e_exact; // NaN without a reference / in vacuum
 };
 
-// Every particle's profile on rank 0 (the other ranks get none); collective.
-PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, Profiles *prof);
-L1Errors L1FromProfiles(const Profiles &prof, const Scene &scene, const Reference *ref);
+// This rank's particles' profiles; with gather, every particle's on rank 0 (the other ranks get
+// none: for the CSV files, which are for runs that fit one node), collective then.
+PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, const Reference *ref, bool gather, Profiles *prof);
+// The L1 errors of the particles of every rank from each rank's own profiles (sums reduced over comm).
+PetscErrorCode L1FromProfiles(MPI_Comm comm, const Profiles &prof, const Scene &scene, const Reference *ref, L1Errors *l1);
 
 } // namespace csph

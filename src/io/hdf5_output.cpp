@@ -71,7 +71,7 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
     PetscCall(VecGetArray(field_, &f));
     for (PetscInt i = 0; i < sph->n_owned(); ++i) { // this rank's particles; VecView writes its part
       const PetscScalar *s = u + NFIELDS * i;
-      const PetscReal gamma = sph->gamma_all[sph->own_lo + i];
+      const PetscReal gamma = sph->own_gamma(sph->own_lo + i);
       const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
       const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
       switch (q) {
@@ -81,7 +81,7 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
       case 3: f[i] = e; break;
       case 4: f[i] = p; break;
       case 5: f[i] = eos_sound_speed(gamma, s[SRHO], p); break;
-      case 6: f[i] = sph->m_all[sph->own_lo + i]; break;
+      case 6: f[i] = sph->own_m(sph->own_lo + i); break;
       case 7: f[i] = gamma; break;
       default: {
         const ReferenceState r = exact ? ref.sample(s[SX]) : ReferenceState{nan, nan, nan, nan, true};
@@ -249,17 +249,18 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
     PetscCall(PetscObjectSetName((PetscObject)field, name));
     PetscCall(VecLoad(field, v));
     PetscCall(VecGetArrayRead(field, &f));
-    const std::vector<PetscReal> &mine = name[0] == 'm' ? sph->m_all : sph->gamma_all;
+    const PetscReal *mine = (name[0] == 'm' ? sph->m.data() : sph->gamma.data()) + sph->own_begin - sph->own_lo; // by global index
     PetscInt mismatch = sph->n_global; // the first mismatching global index, over all ranks
     for (PetscInt g = sph->own_lo; g < sph->own_hi && mismatch == sph->n_global; ++g)
       if (f[g - sph->own_lo] != mine[g]) mismatch = g;
     PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &mismatch, 1, MPIU_INT, MPI_MIN, comm));
-    PetscReal theirs = mismatch >= sph->own_lo && mismatch < sph->own_hi ? f[mismatch - sph->own_lo] : 0;
-    PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &theirs, 1, MPIU_REAL, MPIU_SUM, comm)); // from its owner
+    const bool owner = mismatch >= sph->own_lo && mismatch < sph->own_hi;
+    PetscReal values[2] = {owner ? f[mismatch - sph->own_lo] : 0, owner ? mine[mismatch] : 0}; // the file's and the scene's, from the owner
+    PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, values, 2, MPIU_REAL, MPIU_SUM, comm));
     PetscCall(VecRestoreArrayRead(field, &f));
     PetscCheck(mismatch == sph->n_global, comm, PETSC_ERR_USER_INPUT,
                "The restart file %s does not match the scene: %s of particle %" PetscInt_FMT " is %.17g there, %.17g here", path.c_str(), name, mismatch,
-               (double)theirs, (double)mine[std::min(mismatch, sph->n_global - 1)]);
+               (double)values[0], (double)values[1]);
   }
   PetscCall(VecDestroy(&field));
   PetscCall(PetscObjectSetName((PetscObject)U, "state"));

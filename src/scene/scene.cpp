@@ -4,7 +4,7 @@
 #include "scene/scene.hpp"
 #include "physics/eos.hpp"
 #include <cmath>
-#include <random>
+#include <cstdint>
 
 namespace csph {
 
@@ -102,42 +102,56 @@ PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SceneCreateParticles(const Scene &scene, ParticleSet *ps) {
-  PetscFunctionBeginUser;
-  *ps = ParticleSet();
-  for (size_t k = 0; k < scene.regions.size(); ++k) {
-    const Region &r = scene.regions[k];
-    const PetscReal dx = (r.x1 - r.x0) / r.n;
-    for (PetscInt i = 0; i < r.n; ++i) {
-      const PetscReal x = r.x0 + (i + 0.5) * dx;
-      PetscReal rho = r.rho, u = r.u, p = r.p;
-      if (scene.acoustic) {
-        // cell mean of A sin(k x) over the particle's cell: the linear wave rho' = A rho,
-        // u' = A c, p' = A gamma p (right-running), docs/scenes.md
-        const PetscReal kw = 2 * PETSC_PI / scene.acoustic_wavelength;
-        const PetscReal delta = scene.acoustic_amplitude * std::sin(kw * x) * std::sin(0.5 * kw * dx) / (0.5 * kw * dx);
-        const PetscReal c = eos_sound_speed(r.gamma, r.rho, r.p);
-        rho = r.rho * (1 + delta);
-        u = r.u + c * delta;
-        p = r.p * (1 + r.gamma * delta);
-      }
-      ps->x.push_back(x);
-      ps->m.push_back(rho * dx);
-      ps->gamma.push_back(r.gamma);
-      ps->rho.push_back(rho);
-      ps->u.push_back(u);
-      ps->p.push_back(p);
-      ps->region.push_back((PetscInt)k);
-    }
+// Uniform in [-1, 1) from (seed, g): splitmix64 (Steele, Lea & Flood 2014) of the pair, 53 bits.
+static PetscReal JitterUnit(PetscInt seed, PetscInt g) {
+  std::uint64_t z = (std::uint64_t)seed * 0x9E3779B97F4A7C15ull + (std::uint64_t)g + 1;
+  for (int round = 0; round < 2; ++round) { // two rounds: neighbouring g decorrelate
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
   }
-  if (scene.jitter) {
-    std::mt19937_64 rng((unsigned long long)scene.jitter_seed);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    const size_t n = ps->x.size();
-    for (size_t i = 0; i < n; ++i) {
-      const Region &r = scene.regions[ps->region[i]];
-      ps->x[i] += scene.jitter_amplitude * (r.x1 - r.x0) / r.n * unit(rng);
-    }
+  return 2.0 * (PetscReal)(z >> 11) * 0x1.0p-53 - 1.0;
+}
+
+Particle SceneParticle(const Scene &scene, PetscInt g) {
+  PetscInt k = 0, i = g;
+  while (k + 1 < (PetscInt)scene.regions.size() && i >= scene.regions[k].n) i -= scene.regions[k++].n;
+  const Region &r = scene.regions[k];
+  const PetscReal dx = (r.x1 - r.x0) / r.n;
+  const PetscReal x = r.x0 + (i + 0.5) * dx;
+  PetscReal rho = r.rho, u = r.u, p = r.p;
+  if (scene.acoustic) {
+    // cell mean of A sin(k x) over the particle's cell: the linear wave rho' = A rho,
+    // u' = A c, p' = A gamma p (right-running), docs/scenes.md
+    const PetscReal kw = 2 * PETSC_PI / scene.acoustic_wavelength;
+    const PetscReal delta = scene.acoustic_amplitude * std::sin(kw * x) * std::sin(0.5 * kw * dx) / (0.5 * kw * dx);
+    const PetscReal c = eos_sound_speed(r.gamma, r.rho, r.p);
+    rho = r.rho * (1 + delta);
+    u = r.u + c * delta;
+    p = r.p * (1 + r.gamma * delta);
+  }
+  const PetscReal shift = scene.jitter ? scene.jitter_amplitude * dx * JitterUnit(scene.jitter_seed, g) : 0.0;
+  return Particle{x + shift, rho * dx, r.gamma, rho, u, p, k};
+}
+
+PetscErrorCode SceneCreateParticles(const Scene &scene, PetscInt lo, PetscInt hi, ParticleSet *ps) {
+  PetscFunctionBeginUser;
+  PetscCheck(0 <= lo && lo <= hi && hi <= scene.particle_count(), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Particles [%" PetscInt_FMT ", %" PetscInt_FMT ") of %" PetscInt_FMT, lo, hi,
+             scene.particle_count());
+  *ps = ParticleSet();
+  ps->first = lo;
+  for (std::vector<PetscReal> *v : {&ps->x, &ps->m, &ps->gamma, &ps->rho, &ps->u, &ps->p}) v->reserve((size_t)(hi - lo));
+  ps->region.reserve((size_t)(hi - lo));
+  for (PetscInt g = lo; g < hi; ++g) {
+    const Particle q = SceneParticle(scene, g);
+    ps->x.push_back(q.x);
+    ps->m.push_back(q.m);
+    ps->gamma.push_back(q.gamma);
+    ps->rho.push_back(q.rho);
+    ps->u.push_back(q.u);
+    ps->p.push_back(q.p);
+    ps->region.push_back(q.region);
   }
   PetscFunctionReturn(0);
 }

@@ -42,16 +42,27 @@ struct Scene {
   }
 };
 
-// Initial particles: positions, fixed masses and gammas, and the primitive state.
+// One initial particle: position, fixed mass and gamma, and the primitive state.
+struct Particle {
+  PetscReal x, m, gamma, rho, u, p;
+  PetscInt region; // the region it was created in
+};
+
+// Initial particles [first, first + x.size()) by global index (a rank builds only its own).
 struct ParticleSet {
+  PetscInt first = 0;
   std::vector<PetscReal> x, m, gamma, rho, u, p;
-  std::vector<PetscInt> region; // index of the region a particle was created in
+  std::vector<PetscInt> region;
 };
 
 // Reads and validates the -scene_ options (every bad value gets an error that names the key).
 PetscErrorCode SceneSetFromOptions(MPI_Comm comm, Scene *scene);
-// n particles per region at the centres of n equal cells, masses rho (x1 - x0)/n, then the
-// -scene_acoustic and -scene_jitter perturbations.
-PetscErrorCode SceneCreateParticles(const Scene &scene, ParticleSet *ps);
+// Particle g (0 <= g < particle_count()): n particles per region at the centres of n equal cells,
+// masses rho (x1 - x0)/n, then the -scene_acoustic and -scene_jitter perturbations. A closed form
+// of g alone (the jitter is a hash of seed and g), so that every rank builds only the particles
+// it needs, and any rank count builds the same ones.
+Particle SceneParticle(const Scene &scene, PetscInt g);
+// Particles [lo, hi).
+PetscErrorCode SceneCreateParticles(const Scene &scene, PetscInt lo, PetscInt hi, ParticleSet *ps);
 
 } // namespace csph

@@ -48,9 +48,10 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
   sph->own_end = sph->own_hi - a;
   sph->m.resize((size_t)sph->n);
   sph->gamma.resize((size_t)sph->n);
-  for (PetscInt w = 0; w < sph->n; ++w) {
-    sph->m[w] = sph->m_all[sph->global_index(w)];
-    sph->gamma[w] = sph->gamma_all[sph->global_index(w)];
+  for (PetscInt w = 0; w < sph->n; ++w) { // O(window): no rank holds the whole particle set
+    const Particle q = SceneParticle(*sph->scene, sph->global_index(w));
+    sph->m[w] = q.m;
+    sph->gamma[w] = q.gamma;
   }
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->Rrho}) v->assign((size_t)sph->n, 0.0); // Rrho: also the CFL bound's work space
   const size_t sums = sph->scheme.weights == WEIGHTS_KERNEL ? (size_t)sph->n : 0; // the contact form keeps no pair sums
@@ -63,15 +64,14 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph) {
+PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const Scheme &scheme, SPHContext *sph) {
   PetscFunctionBeginUser;
   sph->scheme = scheme;
   sph->comm = comm;
   PetscCallMPI(MPI_Comm_size(comm, &sph->size));
   PetscCallMPI(MPI_Comm_rank(comm, &sph->rank));
-  sph->n_global = (PetscInt)ps.x.size();
-  sph->m_all = ps.m;
-  sph->gamma_all = ps.gamma;
+  sph->n_global = scene.particle_count();
+  sph->scene = &scene;
   sph->domain_left = scene.bc_left;
   sph->domain_right = scene.bc_right;
   sph->x_left = scene.x_left();

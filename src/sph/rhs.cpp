@@ -215,7 +215,7 @@ PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]) {
     if ((side == 0 ? sph->domain_left : sph->domain_right) != BC_WALL || !owner) continue;
     const PetscInt g = side == 0 ? 0 : sph->n_global - 1;
     const PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
-    const PetscReal gamma = sph->gamma_all[g];
+    const PetscReal gamma = sph->own_gamma(g);
     const PetscReal e = sph->scheme.energy == ENERGY_TOTAL ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
     const PetscReal axis = side == 0 ? -1.0 : 1.0;

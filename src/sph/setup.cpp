@@ -10,9 +10,11 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
   PetscScalar *u;
   PetscFunctionBeginUser;
   PetscCall(VecGetArray(U, &u));
-  for (PetscInt i = sph->own_lo; i < sph->own_hi; ++i) { // this rank's particles
+  PetscCheck(ps.first <= sph->own_lo && sph->own_hi <= ps.first + (PetscInt)ps.x.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "The particle set does not hold this rank's particles");
+  for (PetscInt g = sph->own_lo; g < sph->own_hi; ++g) { // this rank's particles
+    const PetscInt i = g - ps.first;
     const PetscReal e = eos_energy(ps.gamma[i], ps.rho[i], ps.p[i]);
-    PetscScalar *s = u + NFIELDS * (i - sph->own_lo);
+    PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
     s[SX] = ps.x[i];
     s[SU] = ps.u[i];
     s[SRHO] = ps.rho[i];

@@ -32,7 +32,7 @@ struct Pair {
 struct SPHContext {
   Scheme scheme;
   PetscInt n = 0;                    // particles in the window
-  std::vector<PetscReal> m, gamma;   // of the window's particles
+  std::vector<PetscReal> m, gamma;   // of the window's particles (the own ones from own_begin)
   BCType bc_left = BC_FREE, bc_right = BC_FREE; // the window's ends
   PetscReal x_left = 0, x_right = 0; // domain ends (walls, periodic length)
 
@@ -40,7 +40,7 @@ struct SPHContext {
   MPI_Comm comm = MPI_COMM_NULL;
   PetscMPIInt size = 1, rank = 0;
   PetscInt n_global = 0;
-  std::vector<PetscReal> m_all, gamma_all; // every particle, by global index
+  const Scene *scene = nullptr;          // the particles' masses and gammas by global index (SceneParticle)
   BCType domain_left = BC_FREE, domain_right = BC_FREE;
   PetscInt own_lo = 0, own_hi = 0;       // global indices this rank owns
   PetscInt first = 0;                    // global index of window particle 0 (< 0 or beyond: wrapped)
@@ -72,15 +72,18 @@ struct SPHContext {
   bool domain_periodic() const { return domain_left == BC_PERIODIC; }
   PetscInt n_owned() const { return own_hi - own_lo; }
   PetscInt global_index(PetscInt i) const { return ((first + i) % n_global + n_global) % n_global; } // of window particle i
+  PetscReal own_m(PetscInt g) const { return m[own_begin + g - own_lo]; }         // of own particle g (global index)
+  PetscReal own_gamma(PetscInt g) const { return gamma[own_begin + g - own_lo]; }
 };
 
-// Sets up masses, gammas and boundaries from the scene's particles, distributes them over the
-// ranks of comm (the halo window), and registers log events.
-PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const ParticleSet &ps, const Scheme &scheme, SPHContext *sph);
+// Distributes the scene's particles over the ranks of comm by index (own_lo, own_hi), sets up the
+// halo window with its masses, gammas and boundaries, and registers log events. Keeps a pointer
+// to scene (which must outlive sph): a widened halo takes its new particles' masses from it.
+PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const Scheme &scheme, SPHContext *sph);
 PetscErrorCode SPHDestroy(SPHContext *sph);
 // The state Vec of this distribution: n_owned() particles of block size NFIELDS on this rank.
 PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U);
-// Fills U from the particles (x, u, rho, e or E).
+// Fills U from the particles (x, u, rho, e or E): ps holds at least this rank's own.
 PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &ps, Vec U);
 
 // Halo exchange (sph/halo.cpp): the window's state of U (read-only; one rank: U's own array).

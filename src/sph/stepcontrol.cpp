@@ -179,10 +179,10 @@ PetscErrorCode SPHTotals(const SPHContext *sph, Vec U, Totals *tot) {
   for (PetscInt g = sph->own_lo; g < sph->own_hi; ++g) {
     const PetscInt i = g - sph->own_lo;
     const PetscScalar *s = u + NFIELDS * i;
-    const PetscReal m = sph->m_all[g], v = s[SU];
+    const PetscReal m = sph->own_m(g), v = s[SU];
     const PetscReal E = total ? s[SW] : s[SW] + 0.5 * v * v;
     const PetscReal e = E - 0.5 * v * v;
-    const PetscReal gamma = sph->gamma_all[g];
+    const PetscReal gamma = sph->own_gamma(g);
     const PetscReal p = std::max(0.0, (gamma - 1) * s[SRHO] * e);
     tot->mass += m;
     tot->momentum += m * v;
