@@ -192,6 +192,16 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
   PetscCall(TSGetApplicationContext(ts, &run));
   *accept = PETSC_TRUE;
   if (run->can_retry) PetscFunctionReturn(0); // TSSSP/euler: the post-step's save-and-retry handles it
+  PetscBool rk;
+  PetscCall(PetscObjectTypeCompare((PetscObject)ts, TSRK, &rk));
+  if (rk) { // stage 0 of an explicit RK step is a copy of the step's start state, checked (memoised) when it was accepted
+    PetscInt stages;
+    Vec *Ys, U;
+    PetscCall(TSGetStages(ts, &stages, &Ys));
+    PetscCall(TSGetSolution(ts, &U));
+    if (stages > 0 && Y == Ys[0]) PetscCall(CsphTSCheckState(ts, t, U, accept));
+    if (stages > 0 && Y == Ys[0] && *accept) PetscFunctionReturn(0);
+  }
   PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept));
   if (!*accept) PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));
   PetscFunctionReturn(0);
