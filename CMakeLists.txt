@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno") # sqrt without errno: the loops vectorise
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno -fopenmp-simd") # sqrt without errno, and omp simd reductions (no runtime): the loops vectorise
 set(CMAKE_C_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)

@@ -7,7 +7,8 @@ between the bracketing refinements.
 
 wall_s is the summary line's time integration (setup and output excluded), serial. Writes
 bench/results/workprecision.csv and docs/figures/workprecision_<scene>.png.
-Usage: /usr/bin/python3 bench/workprecision.py [--max-refine 16] [--max-refine-toro1 64] [--plot-only]"""
+Usage: /usr/bin/python3 bench/workprecision.py [--max-refine 16] [--max-refine-toro1 64] [--plot-only]
+       [--scenes toro1,paper32] [--configs NAME;NAME] [--out FILE.csv]  (a partial study: CSV only, no plots)"""
 import argparse
 import csv
 import math
@@ -23,18 +24,21 @@ from accuracy import profile_metrics  # noqa: E402
 from benchlib import write_csv  # noqa: E402
 
 SCENES = {"toro1": ["-ts_max_time", "0.2"], "paper32": [], "paper33-mbar": [], "noh": []}
-CONFIGS = {"default": [], "first order, rk/2a": ["-sph_reconstruct", "none", "-ts_type", "rk", "-ts_rk_type", "2a"]}
+CONFIGS = {"default": [], "first order, rk/2a": ["-sph_reconstruct", "none", "-ts_type", "rk", "-ts_rk_type", "2a"],
+           "default, -sph_cfl 0.6": ["-sph_cfl", "0.6"]}  # how far a user's step choice goes (rk 3bs is stable to C ~ 1.5, docs/stability.md)
 # Athena++ figures of issue 7 (one core of this machine): (scene, cells, L1(rho), wall s)
 ATHENA = [("toro1", 800, 8.0e-4, 0.05), ("paper32", 1600, 3.5e-3, 0.05)]
 CSV_OUT = os.path.join(HERE, "results", "workprecision.csv")
 FIG = os.path.join(ROOT, "docs", "figures")
 
 
-def measure(max_refine, max_refine_toro1):
+def measure(max_refine, max_refine_toro1, scenes, configs, out):
     rows = []
-    for scene, extra in SCENES.items():
+    for scene in scenes:
+        extra = SCENES[scene]
         top = max_refine_toro1 if scene == "toro1" else max_refine
-        for config, opts in CONFIGS.items():
+        for config in configs:
+            opts = CONFIGS[config]
             r = 1
             while r <= top:
                 s, cols, _ = T.run(["-scene", scene, "-scene_refine", str(r)] + extra + opts, csv_out=True)
@@ -44,7 +48,7 @@ def measure(max_refine, max_refine_toro1):
                 print("%-13s %-20s r=%-3d n=%-7d L1rho=%.4e L1v=%.4e wall=%.4f s" % (scene, config, r, row["n"], row["l1_rho"], row["l1v_rho"], row["wall_s"]),
                       flush=True)
                 r *= 2
-    write_csv(CSV_OUT, rows)
+    write_csv(out, rows)
     return rows
 
 
@@ -60,15 +64,16 @@ def time_to_reach(rows, scene, config, target, key="l1_rho"):
 
 def report(rows):
     print("\nTime to reach the Athena++ error (serial, this machine):")
+    have = sorted({r["config"] for r in rows}, key=list(CONFIGS).index)
     for scene, cells, l1, wall in ATHENA:
-        for config in CONFIGS:
+        for config in have:
             for key in ("l1_rho", "l1v_rho"):
                 t = time_to_reach(rows, scene, config, l1, key)
                 print("  %-8s L1=%.1e (Athena++ %d cells, %.2f s)  %-20s %-7s: %s" % (
                     scene, l1, cells, wall, config, key, "%.3f s = %.1fx Athena++" % (t, t / wall) if t else "not reached"))
     print("\nFitted slope of log L1(rho) against log wall time (last three refinements):")
     for scene in SCENES:
-        for config in CONFIGS:
+        for config in have:
             pts = sorted((r["wall_s"], r["l1_rho"]) for r in rows if r["scene"] == scene and r["config"] == config)[-3:]
             if len(pts) >= 2:
                 slope = math.log(pts[-1][1] / pts[0][1]) / math.log(pts[-1][0] / pts[0][0])
@@ -81,7 +86,7 @@ def plots(rows):
     import matplotlib.pyplot as plt
     for scene in SCENES:
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for config, style in zip(CONFIGS, ("o-", "s--")):
+        for config, style in zip(CONFIGS, ("o-", "s--", "^:")):
             pts = sorted((r["wall_s"], r["l1_rho"], r["n"]) for r in rows if r["scene"] == scene and r["config"] == config)
             if not pts:
                 continue
@@ -107,11 +112,19 @@ if __name__ == "__main__":
     ap.add_argument("--max-refine", type=int, default=16)
     ap.add_argument("--max-refine-toro1", type=int, default=64)
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated")
+    ap.add_argument("--configs", default=";".join(CONFIGS), help="semicolon-separated names of CONFIGS")
+    ap.add_argument("--out", default=CSV_OUT, help="CSV file (default bench/results/workprecision.csv)")
     args = ap.parse_args()
+    configs = args.configs.split(";")
+    for c in configs:
+        if c not in CONFIGS:
+            sys.exit("unknown config %r (have: %s)" % (c, "; ".join(CONFIGS)))
     if args.plot_only:
-        with open(CSV_OUT) as f:
+        with open(args.out) as f:
             rows = [{k: (v if k in ("scene", "config") else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]
     else:
-        rows = measure(args.max_refine, args.max_refine_toro1)
+        rows = measure(args.max_refine, args.max_refine_toro1, args.scenes.split(","), configs, args.out)
     report(rows)
-    plots(rows)
+    if os.path.abspath(args.out) == os.path.abspath(CSV_OUT):
+        plots(rows)

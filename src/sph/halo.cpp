@@ -57,6 +57,7 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
   const size_t sums = sph->scheme.weights == WEIGHTS_KERNEL ? (size_t)sph->n : 0; // the contact form keeps no pair sums
   for (std::vector<PetscReal> *v : {&sph->B, &sph->S, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left, &sph->vstar_right}) v->assign(sums, 0.0);
   sph->p_contact.assign((size_t)sph->n + 1, 0.0);
+  sph->inv_m_contact.clear(); // the masses changed: rebuilt by SPHReconstruct
   sph->v_contact.assign((size_t)sph->n + 1, 0.0);
   sph->pairs.reserve(4 * sums);
   PetscCall(VecScatterDestroy(&sph->halo_scatter)); // rebuilt on the next exchange

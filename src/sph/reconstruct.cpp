@@ -26,10 +26,10 @@ template <> inline PetscReal Limit<LIMITER_MC>(PetscReal a, PetscReal b) {
 
 // The slopes of particles [lo, hi), all with both neighbours i - 1, i + 1 (no end, no wrap, no flattening).
 template <LimiterType T>
-static void InteriorSlopes(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict p, PetscReal *__restrict dq_rho,
-                           PetscReal *__restrict dq_u, PetscReal *__restrict dq_p, PetscInt lo, PetscInt hi) {
+static void InteriorSlopes(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict inv_m_contact, const PetscReal *__restrict p,
+                           PetscReal *__restrict dq_rho, PetscReal *__restrict dq_u, PetscReal *__restrict dq_p, PetscInt lo, PetscInt hi) {
   for (PetscInt i = lo; i < hi; ++i) {
-    const PetscReal inv_ma = 2.0 / (m[i - 1] + m[i]), inv_mb = 2.0 / (m[i] + m[i + 1]), half_m = 0.5 * m[i];
+    const PetscReal inv_ma = inv_m_contact[i], inv_mb = inv_m_contact[i + 1], half_m = 0.5 * m[i];
     const PetscScalar *a = u + NFIELDS * (i - 1), *s = u + NFIELDS * i, *b = u + NFIELDS * (i + 1);
     dq_rho[i] = half_m * Limit<T>((s[SRHO] - a[SRHO]) * inv_ma, (b[SRHO] - s[SRHO]) * inv_mb);
     dq_u[i] = half_m * Limit<T>((s[SU] - a[SU]) * inv_ma, (b[SU] - s[SU]) * inv_mb);
@@ -47,7 +47,7 @@ template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *
   if (flatten == 0 && n >= 3) { // the usual case: a branch-free interior, the two ends and the wrap below
     const PetscInt a = std::max<PetscInt>(lo, 1), b = std::min(hi, n - 1);
     if (a < b) {
-      InteriorSlopes<T>(u, m, p, sph->dq_rho.data(), sph->dq_u.data(), sph->dq_p.data(), a, b);
+      InteriorSlopes<T>(u, m, sph->inv_m_contact.data(), p, sph->dq_rho.data(), sph->dq_u.data(), sph->dq_p.data(), a, b);
       if (lo < a) Slopes<T>(sph, u, lo, a);
       if (b < hi) Slopes<T>(sph, u, b, hi);
       return;
@@ -79,6 +79,10 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u) {
   const size_t n = (size_t)sph->n;
   for (std::vector<PetscReal> *v : {&sph->dq_rho, &sph->dq_u, &sph->dq_p})
     if (v->size() != n) v->assign(n, 0.0);
+  if (sph->inv_m_contact.size() != n + 1) { // once per window: the masses are fixed (the same expression as the ends' below)
+    sph->inv_m_contact.assign(n + 1, 0.0);
+    for (size_t k = 1; k < n; ++k) sph->inv_m_contact[k] = 2.0 / (sph->m[k - 1] + sph->m[k]);
+  }
   for (const Window &w : sph->quiet.near) { // the particles of the pairs solved (all of them without skipping)
     switch (sph->scheme.limiter) {
     case LIMITER_MINMOD: Slopes<LIMITER_MINMOD>(sph, u, w.lo, w.hi); break;

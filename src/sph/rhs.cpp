@@ -9,6 +9,7 @@
 #include "sph/reconstruct.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
+#include <limits>
 
 namespace csph {
 
@@ -55,6 +56,46 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
 }
 
 // ---------------------------------------------------------------------------------------------
+// The acoustic solution (eqs. 1-2, method.md §a) of the nearest-neighbour pairs (i, i + 1), i in
+// [lo, hi), into p_contact[i + 1], v_contact[i + 1]: what SolvePair<acoustic or auto> gives with
+// SPHReconstructedPair, without branches, with one division and two square roots per pair where
+// the scalar solver takes five divisions: Z = rho c = sqrt(gamma p rho) for reconstructed states,
+// and sigma < switch tested as |p* - p_K| < switch gamma_K p_K (rho c^2 = gamma p; the two tests
+// differ only for a pair within round-off of the switch). Where that solver would not take the
+// acoustic value -- a cold side (c = 0), Strength: sigma >= switch (method.md §j), Muscl: a
+// reconstructed rho or p <= 0 -- p_contact is NaN, for the caller to solve one by one.
+// (Out of line with restrict parameters gcc vectorises this loop; that measured ~10% slower per
+// RHS: the strided loads of the state cost more than the packed sqrt and division save.)
+template <bool Strength, bool Muscl> static void AcousticContacts(SPHContext *sph, const PetscScalar *__restrict u, PetscInt lo, PetscInt hi) {
+  const PetscReal *__restrict p = sph->p.data(), *__restrict c = sph->c.data(), *__restrict gamma = sph->gamma.data();
+  const PetscReal *__restrict dq_rho = sph->dq_rho.data(), *__restrict dq_u = sph->dq_u.data(), *__restrict dq_p = sph->dq_p.data();
+  PetscReal *__restrict p_contact = sph->p_contact.data(), *__restrict v_contact = sph->v_contact.data();
+  const PetscReal sw = sph->scheme.riemann_switch, nan = std::numeric_limits<PetscReal>::quiet_NaN();
+  for (PetscInt i = lo; i < hi; ++i) {
+    const PetscInt j = i + 1;
+    PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
+    PetscReal p_L = p[i], p_R = p[j], Z_L, Z_R;
+    bool ok = true;
+    if (Muscl) { // reconstruct.hpp: the states at the contact
+      rho_L += dq_rho[i], rho_R -= dq_rho[j], u_L += dq_u[i], u_R -= dq_u[j], p_L += dq_p[i], p_R -= dq_p[j];
+      ok = (rho_L > 0) & (rho_R > 0) & (p_L > 0) & (p_R > 0);
+      Z_L = std::sqrt(gamma[i] * p_L * rho_L);
+      Z_R = std::sqrt(gamma[j] * p_R * rho_R);
+    } else {
+      Z_L = rho_L * c[i];
+      Z_R = rho_R * c[j];
+    }
+    const PetscReal inv = 1.0 / (Z_L + Z_R);
+    const PetscReal p_star = (Z_R * p_L + Z_L * p_R + Z_L * Z_R * (u_L - u_R)) * inv; // (2)
+    const PetscReal u_star = (Z_L * u_L + Z_R * u_R + p_L - p_R) * inv;             // (1)
+    bool weak = ok & (Z_L > 0) & (Z_R > 0);
+    if (Strength) weak = weak & (std::fabs(p_star - p_L) < sw * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sw * gamma[j] * p_R);
+    p_contact[j] = weak ? (p_star < 0 ? 0.0 : p_star) : nan; // cavitation clip p* >= 0
+    v_contact[j] = u_star;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Consistent weights (method.md §k): each particle i has two contacts, k = i (with i-1) on its left
 // and k = i+1 (with i+1) on its right; contacts 0 and n are the boundary partners' (or the periodic
 // wrap contact). The pair solutions go to p_contact[k], v_contact[k]; no pair sums are accumulated.
@@ -78,8 +119,23 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
     p_contact[k] = star.p_star;
     v_contact[k] = star.u_star;
   };
-  for (const Window &w : sph->quiet.pairs) // the pairs with an active particle (quiescent.hpp)
-    for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1, i + 1);
+  constexpr bool acoustic_first = T == RIEMANN_AUTO || T == RIEMANN_ACOUSTIC;
+  for (const Window &w : sph->quiet.pairs) { // the pairs with an active particle (quiescent.hpp)
+    if (!acoustic_first) {
+      for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1, i + 1);
+      continue;
+    }
+    // the acoustic solutions of every pair in one vectorised pass; the pairs it leaves (strong,
+    // cold, or a MUSCL fallback: p* = NaN) solved one by one as above
+    AcousticContacts<T == RIEMANN_AUTO, Muscl>(sph, u, w.lo, w.hi);
+    PetscInt left = 0;
+    for (PetscInt i = w.lo; i < w.hi; ++i)
+      if (!(p_contact[i + 1] == p_contact[i + 1])) {
+        ++left;
+        contact(i, i + 1, i + 1);
+      }
+    counts.acoustic += (w.hi - w.lo) - left;
+  }
   if (sph->periodic() && n > 1) {
     contact(n - 1, 0, n);
     p_contact[0] = p_contact[n];

@@ -82,20 +82,29 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
 }
 
 // Whether every own particle passes the checks below (finite, rho > 0, e >= 0 to round-off, ordered),
-// as one branch-free pass (q - q == 0 is false exactly for NaN and infinities) over U's own array;
-// next_x: the position of the particle after the last own one (the next rank's first, unwrapped
-// across a periodic end), if has_next. The message needs the slow pass.
-static bool AllPhysical(const SPHContext *sph, const PetscScalar *own, bool has_next, PetscReal next_x) {
+// as one pass over U's own array that vectorises: minima of rho, e + tol and the gaps, and a sum of
+// 0 * q that is NaN exactly when some q is NaN or infinite; next_x: the position of the particle
+// after the last own one (the next rank's first, unwrapped across a periodic end), if has_next.
+// The message needs the slow pass (which has the last word: this one may only err on the safe side).
+static bool AllPhysical(const SPHContext *sph, const PetscScalar *__restrict own, bool has_next, PetscReal next_x) {
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
   const PetscInt n_own = sph->n_owned();
-  int bad = 0;
+  PetscReal min_rho = PETSC_MAX_REAL, min_e = PETSC_MAX_REAL, min_gap = PETSC_MAX_REAL, nonfinite = 0;
+#pragma omp simd reduction(min : min_rho, min_e) reduction(+ : nonfinite) // min is exact in any order; the sum is 0 or NaN
   for (PetscInt i = 0; i < n_own; ++i) {
     const PetscScalar *s = own + NFIELDS * i;
     const PetscReal kinetic = 0.5 * s[SU] * s[SU];
     const PetscReal e = total ? s[SW] - kinetic : s[SW], e_tol = total ? 1e-13 * (std::fabs(s[SW]) + kinetic) : 0.0;
-    bad |= !(s[SX] - s[SX] == 0) | !(s[SU] - s[SU] == 0) | !(s[SW] - s[SW] == 0) | !(s[SRHO] > 0) | !(s[SRHO] - s[SRHO] == 0) | !(e >= -e_tol);
+    nonfinite += 0.0 * s[SX] + 0.0 * s[SU] + 0.0 * s[SW] + 0.0 * s[SRHO];
+    min_rho = s[SRHO] < min_rho ? s[SRHO] : min_rho;
+    min_e = e + e_tol < min_e ? e + e_tol : min_e; // e >= -e_tol, as e + e_tol >= 0 (Sterbenz: the same test)
   }
-  for (PetscInt i = 0; i + 1 < n_own; ++i) bad |= !(own[NFIELDS * (i + 1) + SX] > own[NFIELDS * i + SX]);
+#pragma omp simd reduction(min : min_gap)
+  for (PetscInt i = 1; i < n_own; ++i) {
+    const PetscReal gap = own[NFIELDS * i + SX] - own[NFIELDS * (i - 1) + SX];
+    min_gap = gap < min_gap ? gap : min_gap;
+  }
+  bool bad = !(nonfinite == 0) || !(min_rho > 0) || !(min_e >= 0) || !(min_gap > 0);
   if (has_next) bad |= !(next_x > own[NFIELDS * (n_own - 1) + SX]);
   if (sph->periodic() && n_own > 1) bad |= !(own[SX] + sph->length() > own[NFIELDS * (n_own - 1) + SX]); // one rank: the wrap
   return !bad;
