@@ -32,8 +32,18 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     dv_max[j] = std::max(dv_max[j], dv);
   };
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
-    for (const Window &w : q.pairs)
-      for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1);
+    const PetscScalar *__restrict un = u;
+    PetscReal *__restrict dv = dv_max.data();
+    for (const Window &w : q.pairs) { // contacts (i, i + 1), i in [lo, hi): particles lo .. hi
+      if (w.hi <= w.lo) continue;
+      contact(w.lo, w.lo + 1);
+      if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
+      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free (vectorises)
+        const PetscReal left = std::fabs(un[NFIELDS * i + SU] - un[NFIELDS * (i - 1) + SU]), right = std::fabs(un[NFIELDS * (i + 1) + SU] - un[NFIELDS * i + SU]);
+        const PetscReal m = left > right ? left : right;
+        dv[i] = dv[i] > m ? dv[i] : m;
+      }
+    }
     if (sph->periodic() && n > 1) contact(n - 1, 0);
   } else {
     SPHFindPairs(sph, u, &q);
@@ -55,10 +65,14 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   PetscReal dt = PETSC_MAX_REAL;
   // this rank's own particles only: the halo's bounds are its neighbours'
   auto bound = [&](PetscInt lo, PetscInt hi) {
+    const PetscReal *__restrict c = sph->c.data(), *__restrict D = sph->D.data(), *__restrict dv = dv_max.data();
+    PetscReal dt_w = dt;
+#pragma omp simd reduction(min : dt_w)
     for (PetscInt i = std::max(lo, sph->own_begin); i < std::min(hi, sph->own_end); ++i) {
-      const PetscReal speed = sph->c[i] + dv_max[i];
-      if (speed > 0) dt = std::min(dt, sph->D[i] / speed);
+      const PetscReal speed = c[i] + dv[i], dt_i = speed > 0 ? D[i] / speed : PETSC_MAX_REAL;
+      dt_w = dt_i < dt_w ? dt_i : dt_w;
     }
+    dt = dt_w;
   };
   auto stretch = [&](PetscInt lo, PetscInt hi) { // a quiescent stretch: one own particle stands for it
     lo = std::max(lo, sph->own_begin);
