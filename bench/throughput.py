@@ -8,7 +8,9 @@ toro1 scaled to n, its first steps (the default CFL-bounded step; the waves stay
 `-sph_skip off` where csph has it, so the figure measures the unskipped hot loop. The rate is
 n x RHS evaluations / integration wall time, which includes the integrator's vector updates and
 the CFL bound of every step. Writes bench/results/throughput.csv and docs/figures/throughput.png.
-Usage: /usr/bin/python3 bench/throughput.py [--max-n 1e7] [--ranks 1,2] [--cases default,paper] [--out FILE.csv] [--plot-only]"""
+Usage: /usr/bin/python3 bench/throughput.py [--max-n 1e7] [--ranks 1,2] [--cases default,paper] [--out FILE.csv] [--plot-only]
+As run for docs/performance.md: --max-n 1e6 (every case), then --max-n 1e7 --cases "default,first order,paper"
+--out bench/results/throughput_1e7.csv, then --plot-only (the figure of both)."""
 import argparse
 import csv
 import math
@@ -49,7 +51,7 @@ def measure(max_n, ranks, cases):
     for P in ranks:
         n = 1000
         while n <= max_n * 1.0001:
-            steps = max(5, int(2e6 / n))
+            steps = max(10, int(2e6 / n))  # >= 10: the first step also faults in the work vectors' pages
             for name in cases:
                 cmd = ["/usr/bin/time", "-v"] + (T.mpiexec(P) if P > 1 else []) + [T.CSPH, "-scene", "toro1", "-scene_refine", "%.6g" % (n / 450.0),
                                                                                     "-ts_max_steps", str(steps),
@@ -86,9 +88,11 @@ def plot(rows):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
+    colour = {name: plt.cm.tab10(k % 10) for k, name in enumerate(CASES)}  # one colour per case, the line style per rank count
     for key in sorted({(r["case"], int(r["ranks"])) for r in rows}):
         pts = sorted((r["n"], r["per_core"]) for r in rows if (r["case"], int(r["ranks"])) == key)
-        ax.semilogx([p[0] for p in pts], [p[1] for p in pts], "o-" if key[1] == 1 else "s--", label="%s, %d rank%s" % (key[0], key[1], "s" * (key[1] > 1)))
+        ax.semilogx([p[0] for p in pts], [p[1] for p in pts], "o-" if key[1] == 1 else "s--", color=colour.get(key[0]),
+                    label="%s, %d rank%s" % (key[0], key[1], "s" * (key[1] > 1)))
     ax.axhline(2e7, color="k", lw=0.8, ls=":", label="target 2e7 per core")
     ax.set_xlabel("particles n")
     ax.set_ylabel("particle-RHS evaluations / s / core")
@@ -110,9 +114,12 @@ if __name__ == "__main__":
     ap.add_argument("--out", default=CSV_OUT, help="CSV file (default bench/results/throughput.csv)")
     args = ap.parse_args()
     CSV_OUT = args.out
-    if args.plot_only:
-        with open(CSV_OUT) as f:
-            rows = [{k: (v if k == "case" else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]
+    if args.plot_only:  # the figure of docs/performance.md: throughput.csv, and n = 1e7 from throughput_1e7.csv
+        rows = []
+        for path, n_min in ((CSV_OUT, 0), (os.path.join(HERE, "results", "throughput_1e7.csv"), 5e6)):
+            if os.path.exists(path):
+                with open(path) as f:
+                    rows += [r for r in ({k: (v if k == "case" else float(v)) for k, v in r.items()} for r in csv.DictReader(f)) if r["n"] >= n_min]
     else:
         names = args.cases.split(",")
         for name in names:

@@ -125,7 +125,7 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
       for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1, i + 1);
       continue;
     }
-    // the acoustic solutions of every pair in one vectorised pass; the pairs it leaves (strong,
+    // the acoustic solutions of every pair in one branch-free pass; the pairs it leaves (strong,
     // cold, or a MUSCL fallback: p* = NaN) solved one by one as above
     AcousticContacts<T == RIEMANN_AUTO, Muscl>(sph, u, w.lo, w.hi);
     PetscInt left = 0;
