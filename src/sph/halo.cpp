@@ -101,10 +101,72 @@ PetscErrorCode SPHDestroy(SPHContext *sph) {
   PetscFunctionReturn(0);
 }
 
+// On P ranks the state vectors carry room for kHaloRoom particles on each side of their own
+// entries (outside the Vec: PETSc never touches it), so that the window of the RHS is the state's
+// own array with the halo written beside it, not a copy of the own particles. Every vector the
+// integrators duplicate from the state inherits the room (the duplicate operation below); a halo
+// wider than the room (kernel weights) and a vector without it take the copy (SPHGetWindow).
+static const PetscInt kHaloRoom = 2; // the halo of MUSCL pair states
+
+struct HaloRoom {
+  PetscScalar *buffer; // [room | own entries | room]
+  PetscInt room;       // particles on each side
+};
+
+static PetscErrorCode DestroyHaloRoom(void *ctx) {
+  PetscFunctionBeginUser;
+  HaloRoom *r = static_cast<HaloRoom *>(ctx);
+  PetscCall(PetscFree(r->buffer));
+  PetscCall(PetscFree(r));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DuplicateWithHaloRoom(Vec v, Vec *w);
+
+// A VECMPI of n_own particles over `buffer`, which frees it when it is destroyed.
+static PetscErrorCode CreateWithHaloRoom(MPI_Comm comm, PetscInt n_own, PetscInt N, Vec *U) {
+  HaloRoom *r;
+  PetscContainer container;
+  PetscFunctionBeginUser;
+  PetscCall(PetscNew(&r));
+  r->room = kHaloRoom;
+  PetscCall(PetscCalloc1(NFIELDS * (n_own + 2 * kHaloRoom), &r->buffer));
+  PetscCall(VecCreateMPIWithArray(comm, NFIELDS, NFIELDS * n_own, NFIELDS * N, r->buffer + NFIELDS * kHaloRoom, U));
+  PetscCall(PetscContainerCreate(PETSC_COMM_SELF, &container));
+  PetscCall(PetscContainerSetPointer(container, r));
+  PetscCall(PetscContainerSetUserDestroy(container, DestroyHaloRoom));
+  PetscCall(PetscObjectCompose((PetscObject)*U, "CsphHaloRoom", (PetscObject)container));
+  PetscCall(PetscContainerDestroy(&container));
+  PetscCall(VecSetOperation(*U, VECOP_DUPLICATE, (void (*)(void))DuplicateWithHaloRoom));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DuplicateWithHaloRoom(Vec v, Vec *w) {
+  PetscInt n, N;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetSize(v, &N));
+  PetscCall(CreateWithHaloRoom(PetscObjectComm((PetscObject)v), n / NFIELDS, N / NFIELDS, w));
+  PetscFunctionReturn(0);
+}
+
+// The room around U's own entries, or nullptr.
+static PetscErrorCode GetHaloRoom(Vec U, HaloRoom **r) {
+  PetscContainer container;
+  PetscFunctionBeginUser;
+  *r = nullptr;
+  PetscCall(PetscObjectQuery((PetscObject)U, "CsphHaloRoom", (PetscObject *)&container));
+  if (container) PetscCall(PetscContainerGetPointer(container, (void **)r));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U) {
   PetscFunctionBeginUser;
-  PetscCall(VecCreateMPI(sph->comm, NFIELDS * sph->n_owned(), NFIELDS * sph->n_global, U));
-  PetscCall(VecSetBlockSize(*U, NFIELDS));
+  if (sph->size > 1) PetscCall(CreateWithHaloRoom(sph->comm, sph->n_owned(), sph->n_global, U));
+  else {
+    PetscCall(VecCreateMPI(sph->comm, NFIELDS * sph->n_owned(), NFIELDS * sph->n_global, U));
+    PetscCall(VecSetBlockSize(*U, NFIELDS));
+  }
   PetscCall(PetscObjectSetName((PetscObject)*U, "state"));
   PetscFunctionReturn(0);
 }
@@ -121,7 +183,7 @@ static PetscErrorCode EnsureScatter(SPHContext *sph, Vec U) {
   PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * (PetscInt)blocks.size(), &sph->halo_values));
   PetscCall(VecScatterCreate(U, from, sph->halo_values, nullptr, &sph->halo_scatter));
   PetscCall(ISDestroy(&from));
-  sph->window.resize(NFIELDS * (size_t)sph->n);
+  sph->window.resize(NFIELDS * (size_t)sph->n); // used when U has no room for the halo beside its own entries
   PetscFunctionReturn(0);
 }
 
@@ -145,24 +207,28 @@ PetscErrorCode SPHRestoreHalo(SPHContext *sph, const PetscScalar **h) {
 PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
   const PetscInt left = sph->own_begin, right = sph->n - sph->own_end; // halo particles on each side
   const PetscScalar *own;
+  HaloRoom *room;
   PetscFunctionBeginUser;
   if (sph->size == 1) { // the window is the state itself
     PetscCall(VecGetArrayRead(U, u));
     PetscFunctionReturn(0);
   }
   PetscCall(PetscLogEventBegin(sph->ev_halo, 0, 0, 0, 0));
-  PetscCall(EnsureScatter(sph, U)); // the halo particles only: the own particles are copied in place
+  PetscCall(EnsureScatter(sph, U)); // the halo particles only
+  PetscCall(GetHaloRoom(U, &room));
   PetscCall(VecScatterBegin(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
-  PetscScalar *w = sph->window.data();
-  PetscCall(VecGetArrayRead(U, &own)); // copied while the halo is in flight
-  PetscCall(PetscArraycpy(w + NFIELDS * left, own, NFIELDS * sph->n_owned()));
-  PetscCall(VecRestoreArrayRead(U, &own));
+  PetscCall(VecGetArrayRead(U, &own));
+  const bool in_place = room && left <= room->room && right <= room->room && own == room->buffer + NFIELDS * room->room;
+  PetscScalar *w = in_place ? room->buffer + NFIELDS * (room->room - left) : sph->window.data(); // window particle 0
+  if (!in_place) PetscCall(PetscArraycpy(w + NFIELDS * left, own, NFIELDS * sph->n_owned())); // copied while the halo is in flight
   PetscCall(VecScatterEnd(sph->halo_scatter, U, sph->halo_values, INSERT_VALUES, SCATTER_FORWARD));
   const PetscScalar *h;
   PetscCall(VecGetArrayRead(sph->halo_values, &h));
-  PetscCall(PetscArraycpy(w, h, NFIELDS * left));
+  PetscCall(PetscArraycpy(w, h, NFIELDS * left)); // beside the own particles
   PetscCall(PetscArraycpy(w + NFIELDS * sph->own_end, h + NFIELDS * left, NFIELDS * right));
   PetscCall(VecRestoreArrayRead(sph->halo_values, &h));
+  if (!in_place) PetscCall(VecRestoreArrayRead(U, &own));
+  sph->window_in_state = in_place; // SPHRestoreWindow restores U's array
   if (sph->domain_periodic()) { // images across the periodic end sit one period away
     auto unwrap = [&](PetscInt k) {
       const PetscInt g = sph->first + k;
@@ -179,8 +245,9 @@ PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
 
 PetscErrorCode SPHRestoreWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
   PetscFunctionBeginUser;
-  if (sph->size == 1) PetscCall(VecRestoreArrayRead(U, u));
+  if (sph->size == 1 || sph->window_in_state) PetscCall(VecRestoreArrayRead(U, u));
   else *u = nullptr;
+  sph->window_in_state = false;
   PetscFunctionReturn(0);
 }
 

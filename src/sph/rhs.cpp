@@ -56,43 +56,38 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
 }
 
 // ---------------------------------------------------------------------------------------------
-// The acoustic solution (eqs. 1-2, method.md §a) of the nearest-neighbour pairs (i, i + 1), i in
-// [lo, hi), into p_contact[i + 1], v_contact[i + 1]: what SolvePair<acoustic or auto> gives with
+// The acoustic solution (eqs. 1-2, method.md §a) of the nearest-neighbour pair (i, j) into
+// p_contact[k], v_contact[k]: what SolvePair<acoustic or auto> gives with
 // SPHReconstructedPair, without branches, with one division and two square roots per pair where
 // the scalar solver takes five divisions: Z = rho c = sqrt(gamma p rho) for reconstructed states,
 // and sigma < switch tested as |p* - p_K| < switch gamma_K p_K (rho c^2 = gamma p; the two tests
 // differ only for a pair within round-off of the switch). Where that solver would not take the
 // acoustic value -- a cold side (c = 0), Strength: sigma >= switch (method.md §j), Muscl: a
 // reconstructed rho or p <= 0 -- p_contact is NaN, for the caller to solve one by one.
-// (Out of line with restrict parameters gcc vectorises this loop; that measured ~10% slower per
-// RHS: the strided loads of the state cost more than the packed sqrt and division save.)
-template <bool Strength, bool Muscl> static void AcousticContacts(SPHContext *sph, const PetscScalar *__restrict u, PetscInt lo, PetscInt hi) {
-  const PetscReal *__restrict p = sph->p.data(), *__restrict c = sph->c.data(), *__restrict gamma = sph->gamma.data();
-  const PetscReal *__restrict dq_rho = sph->dq_rho.data(), *__restrict dq_u = sph->dq_u.data(), *__restrict dq_p = sph->dq_p.data();
-  PetscReal *__restrict p_contact = sph->p_contact.data(), *__restrict v_contact = sph->v_contact.data();
-  const PetscReal sw = sph->scheme.riemann_switch, nan = std::numeric_limits<PetscReal>::quiet_NaN();
-  for (PetscInt i = lo; i < hi; ++i) {
-    const PetscInt j = i + 1;
-    PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
-    PetscReal p_L = p[i], p_R = p[j], Z_L, Z_R;
-    bool ok = true;
-    if (Muscl) { // reconstruct.hpp: the states at the contact
-      rho_L += dq_rho[i], rho_R -= dq_rho[j], u_L += dq_u[i], u_R -= dq_u[j], p_L += dq_p[i], p_R -= dq_p[j];
-      ok = (rho_L > 0) & (rho_R > 0) & (p_L > 0) & (p_R > 0);
-      Z_L = std::sqrt(gamma[i] * p_L * rho_L);
-      Z_R = std::sqrt(gamma[j] * p_R * rho_R);
-    } else {
-      Z_L = rho_L * c[i];
-      Z_R = rho_R * c[j];
-    }
-    const PetscReal inv = 1.0 / (Z_L + Z_R);
-    const PetscReal p_star = (Z_R * p_L + Z_L * p_R + Z_L * Z_R * (u_L - u_R)) * inv; // (2)
-    const PetscReal u_star = (Z_L * u_L + Z_R * u_R + p_L - p_R) * inv;             // (1)
-    bool weak = ok & (Z_L > 0) & (Z_R > 0);
-    if (Strength) weak = weak & (std::fabs(p_star - p_L) < sw * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sw * gamma[j] * p_R);
-    p_contact[j] = weak ? (p_star < 0 ? 0.0 : p_star) : nan; // cavitation clip p* >= 0
-    v_contact[j] = u_star;
+// (Out of line with restrict parameters gcc vectorises the loop over the pairs; that measured ~10%
+// slower per RHS: the strided loads of the state cost more than the packed sqrt and division save.)
+template <bool Strength, bool Muscl>
+static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restrict u, PetscInt i, PetscInt j, PetscInt k) {
+  const PetscReal *__restrict p = sph->p.data(), *__restrict gamma = sph->gamma.data();
+  PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
+  PetscReal p_L = p[i], p_R = p[j], Z_L, Z_R;
+  bool ok = true;
+  if (Muscl) { // reconstruct.hpp: the states at the contact
+    rho_L += sph->dq_rho[i], rho_R -= sph->dq_rho[j], u_L += sph->dq_u[i], u_R -= sph->dq_u[j], p_L += sph->dq_p[i], p_R -= sph->dq_p[j];
+    ok = (rho_L > 0) & (rho_R > 0) & (p_L > 0) & (p_R > 0);
+    Z_L = std::sqrt(gamma[i] * p_L * rho_L);
+    Z_R = std::sqrt(gamma[j] * p_R * rho_R);
+  } else {
+    Z_L = rho_L * sph->c[i];
+    Z_R = rho_R * sph->c[j];
   }
+  const PetscReal inv = 1.0 / (Z_L + Z_R);
+  const PetscReal p_star = (Z_R * p_L + Z_L * p_R + Z_L * Z_R * (u_L - u_R)) * inv; // (2)
+  const PetscReal u_star = (Z_L * u_L + Z_R * u_R + p_L - p_R) * inv;             // (1)
+  bool weak = ok & (Z_L > 0) & (Z_R > 0);
+  if (Strength) weak = weak & (std::fabs(p_star - p_L) < sph->scheme.riemann_switch * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sph->scheme.riemann_switch * gamma[j] * p_R);
+  sph->p_contact[k] = weak ? (p_star < 0 ? 0.0 : p_star) : std::numeric_limits<PetscReal>::quiet_NaN(); // cavitation clip p* >= 0
+  sph->v_contact[k] = u_star;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -127,7 +122,7 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
     }
     // the acoustic solutions of every pair in one branch-free pass; the pairs it leaves (strong,
     // cold, or a MUSCL fallback: p* = NaN) solved one by one as above
-    AcousticContacts<T == RIEMANN_AUTO, Muscl>(sph, u, w.lo, w.hi);
+    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, i, i + 1, i + 1);
     PetscInt left = 0;
     for (PetscInt i = w.lo; i < w.hi; ++i)
       if (!(p_contact[i + 1] == p_contact[i + 1])) {
@@ -136,8 +131,10 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
       }
     counts.acoustic += (w.hi - w.lo) - left;
   }
-  if (sph->periodic() && n > 1) {
-    contact(n - 1, 0, n);
+  if (sph->periodic() && n > 1) { // the wrap contact, as the interior ones (so P ranks, where it is interior, agree bit for bit)
+    if (acoustic_first) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, n - 1, 0, n);
+    if (!acoustic_first || !(p_contact[n] == p_contact[n])) contact(n - 1, 0, n);
+    else ++counts.acoustic;
     p_contact[0] = p_contact[n];
     v_contact[0] = v_contact[n];
   }

@@ -48,7 +48,8 @@ struct SPHContext {
   PetscInt halo = 0;                     // halo particles on each side
   VecScatter halo_scatter = nullptr;     // U -> halo_values (P > 1)
   Vec halo_values = nullptr;             // the halo particles' states, left then right
-  std::vector<PetscScalar> window;       // the window's state (P > 1): halo, own, halo
+  std::vector<PetscScalar> window;       // the window's state (P > 1) when the state Vec has no room for the halo
+  bool window_in_state = false;          // the window lies in the state Vec's array and its room (halo.cpp)
 
   // derived per evaluation (work space, sized once)
   std::vector<PetscReal> D, p, c, e;
