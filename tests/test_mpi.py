@@ -72,6 +72,13 @@ VARIANTS = [
 for label, args in VARIANTS:
     agree(label, args, ranks=(2,) if "arkode" in label or "contact" in label else (2, 3))
 
+# the RHS window is the state's own array with the halo beside it, for every vector the integrator
+# evaluates (its duplicates carry the room): never the copy, with the default scheme and with arkode
+for label, extra in (("default", []), ("arkode", ["-ts_type", "arkode"])):
+    _, _, proc = T.run(["-scene", "toro1", "-scene_refine", "0.5", "-info", ":sys"] + extra, ranks=2)
+    T.check("%s on 2 ranks: the window is built in place, never copied" % label,
+            "RHS window: the halo written beside" in proc.stdout and "own particles copied" not in proc.stdout, "")
+
 # the kernel reach beyond the starting halo: widened, said, and still the serial answer
 _, _, proc = T.run(["-scene", "paper32", "-sph_scheme", "paper", "-scene_refine", "0.25", "-info", ":sys"], ranks=3)
 T.check("kernel weights on 3 ranks: the halo is widened where the reach needs it", "Halo widened" in proc.stdout, "")

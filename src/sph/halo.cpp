@@ -228,6 +228,10 @@ PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u) {
   PetscCall(PetscArraycpy(w + NFIELDS * sph->own_end, h + NFIELDS * left, NFIELDS * right));
   PetscCall(VecRestoreArrayRead(sph->halo_values, &h));
   if (!in_place) PetscCall(VecRestoreArrayRead(U, &own));
+  if (in_place != sph->window_was_in_state || !sph->window_said) // -info: which way the window is built, and when that changes
+    PetscCall(PetscInfo(nullptr, "RHS window: %s\n", in_place ? "the halo written beside the state's own entries (no copy)" : "own particles copied (the halo is wider than the room beside them, or the vector has none)"));
+  sph->window_said = true;
+  sph->window_was_in_state = in_place;
   sph->window_in_state = in_place; // SPHRestoreWindow restores U's array
   if (sph->domain_periodic()) { // images across the periodic end sit one period away
     auto unwrap = [&](PetscInt k) {

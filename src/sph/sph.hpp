@@ -50,6 +50,7 @@ struct SPHContext {
   Vec halo_values = nullptr;             // the halo particles' states, left then right
   std::vector<PetscScalar> window;       // the window's state (P > 1) when the state Vec has no room for the halo
   bool window_in_state = false;          // the window lies in the state Vec's array and its room (halo.cpp)
+  bool window_was_in_state = false, window_said = false; // for -info
 
   // derived per evaluation (work space, sized once)
   std::vector<PetscReal> D, p, c, e;
