@@ -59,7 +59,7 @@ struct SPHContext {
   std::vector<PetscReal> p_contact, v_contact;    // consistent weights: contact k between particles k-1 and k (n + 1)
   PetscReal contact_present[2] = {1, 1};          // consistent weights: the end contacts 0 and n exist
   std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
-  std::vector<PetscReal> inv_m_contact;           // muscl: 2/(m_{k-1} + m_k), the inverse mass distance across contact k (fixed masses)
+  std::vector<PetscReal> inv_m_contact;           // muscl: 2/(m_{k-1} + m_k) across contact k; built once per window (BuildWindow clears it)
   std::vector<Pair> pairs;
   QuiescentWindows quiet; // the particles each evaluation solves (sph/quiescent.hpp)
 

@@ -38,7 +38,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
       if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
-      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free (vectorises)
+      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free
         const PetscReal left = std::fabs(un[NFIELDS * i + SU] - un[NFIELDS * (i - 1) + SU]), right = std::fabs(un[NFIELDS * (i + 1) + SU] - un[NFIELDS * i + SU]);
         const PetscReal m = left > right ? left : right;
         dv[i] = dv[i] > m ? dv[i] : m;
