@@ -202,8 +202,10 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
     Vec *Ys, U;
     PetscCall(TSGetStages(ts, &stages, &Ys));
     PetscCall(TSGetSolution(ts, &U));
-    if (stages > 0 && Y == Ys[0]) PetscCall(CsphTSCheckState(ts, t, U, accept));
-    if (stages > 0 && Y == Ys[0] && *accept) PetscFunctionReturn(0);
+    if (stages > 0 && Y == Ys[0]) {
+      PetscCall(CsphTSCheckState(ts, t, U, accept));
+      if (*accept) PetscFunctionReturn(0); // else the diagnosis below says what and where
+    }
   }
   PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept));
   if (!*accept) PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));

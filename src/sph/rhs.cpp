@@ -67,7 +67,7 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
 // (Out of line with restrict parameters gcc vectorises the loop over the pairs; that measured ~10%
 // slower per RHS: the strided loads of the state cost more than the packed sqrt and division save.)
 template <bool Strength, bool Muscl>
-static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restrict u, PetscInt i, PetscInt j, PetscInt k) {
+static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restrict u, PetscReal sw, PetscInt i, PetscInt j, PetscInt k) {
   const PetscReal *__restrict p = sph->p.data(), *__restrict gamma = sph->gamma.data();
   PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
   PetscReal p_L = p[i], p_R = p[j], Z_L, Z_R;
@@ -85,7 +85,7 @@ static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restric
   const PetscReal p_star = (Z_R * p_L + Z_L * p_R + Z_L * Z_R * (u_L - u_R)) * inv; // (2)
   const PetscReal u_star = (Z_L * u_L + Z_R * u_R + p_L - p_R) * inv;             // (1)
   bool weak = ok & (Z_L > 0) & (Z_R > 0);
-  if (Strength) weak = weak & (std::fabs(p_star - p_L) < sph->scheme.riemann_switch * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sph->scheme.riemann_switch * gamma[j] * p_R);
+  if (Strength) weak = weak & (std::fabs(p_star - p_L) < sw * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sw * gamma[j] * p_R);
   sph->p_contact[k] = weak ? (p_star < 0 ? 0.0 : p_star) : std::numeric_limits<PetscReal>::quiet_NaN(); // cavitation clip p* >= 0
   sph->v_contact[k] = u_star;
 }
@@ -115,26 +115,24 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
     v_contact[k] = star.u_star;
   };
   constexpr bool acoustic_first = T == RIEMANN_AUTO || T == RIEMANN_ACOUSTIC;
+  auto settle = [&](PetscInt i, PetscInt j, PetscInt k) { // after AcousticContact: the pairs it left (p* = NaN) one by one
+    if (p_contact[k] == p_contact[k]) ++counts.acoustic;
+    else contact(i, j, k);
+  };
   for (const Window &w : sph->quiet.pairs) { // the pairs with an active particle (quiescent.hpp)
     if (!acoustic_first) {
       for (PetscInt i = w.lo; i < w.hi; ++i) contact(i, i + 1, i + 1);
       continue;
     }
-    // the acoustic solutions of every pair in one branch-free pass; the pairs it leaves (strong,
-    // cold, or a MUSCL fallback: p* = NaN) solved one by one as above
-    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, i, i + 1, i + 1);
-    PetscInt left = 0;
-    for (PetscInt i = w.lo; i < w.hi; ++i)
-      if (!(p_contact[i + 1] == p_contact[i + 1])) {
-        ++left;
-        contact(i, i + 1, i + 1);
-      }
-    counts.acoustic += (w.hi - w.lo) - left;
+    // the acoustic solutions of every pair in one branch-free pass; then the strong, cold or MUSCL-fallback ones
+    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, sw, i, i + 1, i + 1);
+    for (PetscInt i = w.lo; i < w.hi; ++i) settle(i, i + 1, i + 1);
   }
   if (sph->periodic() && n > 1) { // the wrap contact, as the interior ones (so P ranks, where it is interior, agree bit for bit)
-    if (acoustic_first) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, n - 1, 0, n);
-    if (!acoustic_first || !(p_contact[n] == p_contact[n])) contact(n - 1, 0, n);
-    else ++counts.acoustic;
+    if (acoustic_first) {
+      AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, sw, n - 1, 0, n);
+      settle(n - 1, 0, n);
+    } else contact(n - 1, 0, n);
     p_contact[0] = p_contact[n];
     v_contact[0] = v_contact[n];
   }

@@ -32,14 +32,13 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     dv_max[j] = std::max(dv_max[j], dv);
   };
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
-    const PetscScalar *__restrict un = u;
-    PetscReal *__restrict dv = dv_max.data();
+    PetscReal *dv = dv_max.data();
     for (const Window &w : q.pairs) { // contacts (i, i + 1), i in [lo, hi): particles lo .. hi
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
       if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
       for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free
-        const PetscReal left = std::fabs(un[NFIELDS * i + SU] - un[NFIELDS * (i - 1) + SU]), right = std::fabs(un[NFIELDS * (i + 1) + SU] - un[NFIELDS * i + SU]);
+        const PetscReal left = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU]), right = std::fabs(u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU]);
         const PetscReal m = left > right ? left : right;
         dv[i] = dv[i] > m ? dv[i] : m;
       }
