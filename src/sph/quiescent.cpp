@@ -4,6 +4,8 @@
 #include "sph/quiescent.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace csph {
 
@@ -12,6 +14,39 @@ namespace csph {
 static inline bool SameState(const SPHContext *sph, const PetscScalar *u, PetscInt i, PetscInt j) {
   const PetscScalar *a = u + NFIELDS * i, *b = u + NFIELDS * j;
   return a[SU] == b[SU] && a[SRHO] == b[SRHO] && a[SW] == b[SW] && sph->m[i] == sph->m[j] && sph->gamma[i] == sph->gamma[j];
+}
+
+// The bits of a double (m and gamma are positive and finite: equal bits = equal values).
+static inline std::uint64_t Bits(PetscReal v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// The first edge (e, e + 1) at or after `e` whose states differ (n - 1 when none does). The long
+// identical runs of a shock tube are crossed a block of edges at a time with vectorised compares
+// (edge by edge the scan was ~14% of a paper32 run); the differing block is finished edge by edge.
+static PetscInt SkipIdenticalEdges(const SPHContext *sph, const PetscScalar *u, PetscInt e) {
+  constexpr PetscInt block = 16;
+  const PetscInt n = sph->n;
+  const PetscReal *m = sph->m.data(), *gamma = sph->gamma.data();
+  for (; e + block < n; e += block) { // edges e .. e + block - 1: particles e .. e + block
+    const PetscScalar *a = u + NFIELDS * e; // a[k] against a[k + NFIELDS]: the same field of the next particle
+    int differ = 0;
+#pragma omp simd reduction(| : differ)
+    for (PetscInt k = 0; k < NFIELDS * block; ++k) differ |= (k % NFIELDS != SX) & (a[k] != a[k + NFIELDS]);
+    std::uint64_t material = 0; // as integers: gcc vectorises this reduction, not that of the double compares
+#pragma omp simd reduction(| : material)
+    for (PetscInt j = e; j < e + block; ++j) material |= (Bits(m[j]) ^ Bits(m[j + 1])) | (Bits(gamma[j]) ^ Bits(gamma[j + 1]));
+    if (differ || material) break;
+  }
+  while (e + 1 < n && SameState(sph, u, e, e + 1)) ++e;
+  return std::min(e, std::max<PetscInt>(n - 1, 0));
+}
+
+static inline PetscInt NextDifferingEdge(const SPHContext *sph, const PetscScalar *u, PetscInt e) {
+  if (e + 1 < sph->n && !SameState(sph, u, e, e + 1)) return e; // inside a disturbed region: the next edge differs
+  return SkipIdenticalEdges(sph, u, e);
 }
 
 // An end particle in a uniform state whose boundary partner leaves it at rest (rates 0 to round-off).
@@ -59,17 +94,16 @@ void SPHFindQuiescent(SPHContext *sph, const PetscScalar *u, bool enabled) {
   const PetscInt end_width = periodic ? k : 1;
   if (periodic || !QuietEnd(sph, u, 0)) Append(q.active, {0, end_width}, gap);
   if (!kernel) { // nearest neighbours: a differing edge (e, e + 1) disturbs particles e + 1 - k .. e + k
-    for (PetscInt e = 0; e + 1 < n; ++e)
-      if (!SameState(sph, u, e, e + 1)) Append(q.active, {std::max<PetscInt>(0, e + 1 - k), std::min(n, e + 1 + k)}, gap);
+    for (PetscInt e = NextDifferingEdge(sph, u, 0); e + 1 < n; e = NextDifferingEdge(sph, u, e + 1))
+      Append(q.active, {std::max<PetscInt>(0, e + 1 - k), std::min(n, e + 1 + k)}, gap);
   } else { // kernel weights: every particle within D_i + D_max of a differing state
     PetscReal D_max = D(0);
     std::vector<PetscInt> &edges = q.edges; // each run of identical states touches a differing edge: D_max from their ends
     edges.clear();
-    for (PetscInt e = 0; e + 1 < n; ++e)
-      if (!SameState(sph, u, e, e + 1)) {
-        edges.push_back(e);
-        D_max = std::max(D_max, std::max(D(e), D(e + 1)));
-      }
+    for (PetscInt e = NextDifferingEdge(sph, u, 0); e + 1 < n; e = NextDifferingEdge(sph, u, e + 1)) {
+      edges.push_back(e);
+      D_max = std::max(D_max, std::max(D(e), D(e + 1)));
+    }
     q.D_max = D_max;
     for (const PetscInt e : edges) {
       PetscInt lo = e, hi = std::max(e + 2, q.active.empty() ? 0 : q.active.back().hi);

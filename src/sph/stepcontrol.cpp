@@ -112,11 +112,20 @@ static bool AllPhysical(const SPHContext *sph, const PetscScalar *__restrict own
     min_rho = s[SRHO] < min_rho ? s[SRHO] : min_rho;
     min_e = e + e_tol < min_e ? e + e_tol : min_e; // e >= -e_tol, as e + e_tol >= 0 (Sterbenz: the same test)
   }
-#pragma omp simd reduction(min : min_gap)
-  for (PetscInt i = 1; i < n_own; ++i) {
+  // the gaps in four independent minima: one minimum is a chain of dependent instructions (~4 cycles
+  // a particle, the check's largest cost) that gcc does not vectorise over the strided positions
+  PetscReal gap_min[4] = {PETSC_MAX_REAL, PETSC_MAX_REAL, PETSC_MAX_REAL, PETSC_MAX_REAL};
+  PetscInt i = 1;
+  for (; i + 3 < n_own; i += 4)
+    for (int l = 0; l < 4; ++l) {
+      const PetscReal gap = own[NFIELDS * (i + l) + SX] - own[NFIELDS * (i + l - 1) + SX];
+      gap_min[l] = gap < gap_min[l] ? gap : gap_min[l];
+    }
+  for (; i < n_own; ++i) {
     const PetscReal gap = own[NFIELDS * i + SX] - own[NFIELDS * (i - 1) + SX];
-    min_gap = gap < min_gap ? gap : min_gap;
+    gap_min[0] = gap < gap_min[0] ? gap : gap_min[0];
   }
+  for (int l = 0; l < 4; ++l) min_gap = gap_min[l] < min_gap ? gap_min[l] : min_gap;
   bool bad = !(nonfinite == 0) || !(min_rho > 0) || !(min_e >= 0) || !(min_gap > 0);
   if (has_next) bad |= !(next_x > own[NFIELDS * (n_own - 1) + SX]);
   if (sph->periodic() && n_own > 1) bad |= !(own[SX] + sph->length() > own[NFIELDS * (n_own - 1) + SX]); // one rank: the wrap

@@ -19,11 +19,14 @@ struct Case {
   ReconstructMode reconstruct;
   CspmMode cspm;
   PetscInt expect_quiescent; // -1: not checked
+  bool material = false;     // m doubles from particle 150 and gamma is 1.6 from 170 on, in identical states
 };
 
 // Two uniform moving stretches (rho, u, p = 1, 0.3, 1 | 0.5, -0.2, 0.4, equal masses) with a randomly
 // disturbed region of particles [90, 110); positions jittered by up to 20% of the spacing, which must
-// not matter. With walls the end stretches are at rest (a wall is quiet only for v_b = 0).
+// not matter. With walls the end stretches are at rest (a wall is quiet only for v_b = 0). With
+// `material`, the right stretch has a mass change (u, rho, energy identical across it) and a gamma
+// change (the same energy, so p jumps): the scan must see both edges, not skip them in a block.
 static PetscErrorCode Setup(const Case &c, SPHContext *sph, Vec *U) {
   const PetscInt n = 200;
   PetscScalar *u;
@@ -49,6 +52,11 @@ static PetscErrorCode Setup(const Case &c, SPHContext *sph, Vec *U) {
   sph->n_global = sph->own_hi = sph->own_end = n; // one rank: the window is every particle, all own
   sph->m.assign(n, 1.0 / n);
   sph->gamma.assign(n, 1.4);
+  if (c.material)
+    for (PetscInt i = 150; i < n; ++i) {
+      sph->m[i] = 2.0 / n;
+      if (i >= 170) sph->gamma[i] = 1.6;
+    }
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left,
                                     &sph->vstar_right})
     v->assign(n, 0.0);
@@ -68,7 +76,7 @@ static PetscErrorCode Setup(const Case &c, SPHContext *sph, Vec *U) {
     }
     const PetscReal D = sph->m[i] / rho;
     x += i ? 0.5 * (D + sph->m[i - 1] / u[NFIELDS * (i - 1) + SRHO]) : 0.5 * D;
-    const PetscReal e = eos_energy(1.4, rho, p);
+    const PetscReal e = eos_energy(1.4, rho, p); // with `material`, gamma 1.6 at this energy: p = 0.6 rho e
     u[NFIELDS * i + SX] = x + (c.preset == SCHEME_CONSISTENT ? jitter(rng) * D : 0.0); // kernel weights: a lattice
     u[NFIELDS * i + SU] = v;
     u[NFIELDS * i + SRHO] = rho;
@@ -111,7 +119,7 @@ static PetscErrorCode Check(const Case &c) {
   PetscReal worst_active = 0, rest[NFIELDS] = {0, 0, 0, 0};
   bool quiescent_exact = true;
   for (PetscInt i = 0; i < sph.n; ++i) {
-    const PetscReal rho = u[NFIELDS * i + SRHO], D = sph.m[i] / rho, cs = std::sqrt(1.4 * sph.p[i] / rho);
+    const PetscReal rho = u[NFIELDS * i + SRHO], D = sph.m[i] / rho, cs = std::sqrt(sph.gamma[i] * sph.p[i] / rho);
     const PetscReal scale[NFIELDS] = {cs, cs * cs / D, rho * cs / D, cs * cs * cs / D};
     for (int k = 0; k < NFIELDS; ++k) {
       const PetscReal d = std::fabs(f_on[NFIELDS * i + k] - f_off[NFIELDS * i + k]) / scale[k];
@@ -160,6 +168,10 @@ int main(int argc, char **argv) {
     {"paper, free ends", SCHEME_PAPER, BC_FREE, RECONSTRUCT_NONE, CSPM_ALL, -1},
     {"paper, transmissive", SCHEME_PAPER, BC_TRANSMISSIVE, RECONSTRUCT_NONE, CSPM_ALL, -1},
     {"contact (kernel, no CSPM: nothing skipped)", SCHEME_CONTACT, BC_TRANSMISSIVE, RECONSTRUCT_NONE, CSPM_OFF, 0},
+    // + edges 149 (mass) and 169 (gamma): 2 more particles each at first order, 4 with muscl
+    {"consistent, mass and gamma changes", SCHEME_CONSISTENT, BC_TRANSMISSIVE, RECONSTRUCT_NONE, CSPM_OFF, 200 - 22 - 4, true},
+    {"consistent muscl, mass and gamma changes", SCHEME_CONSISTENT, BC_TRANSMISSIVE, RECONSTRUCT_MUSCL, CSPM_OFF, 200 - 24 - 8, true},
+    {"paper, mass and gamma changes", SCHEME_PAPER, BC_TRANSMISSIVE, RECONSTRUCT_NONE, CSPM_ALL, -1, true},
   };
   for (const Case &c : cases) PetscCall(Check(c));
   const int rc = csph_test::finish();
