@@ -2,6 +2,7 @@
 // gathers its own particles plus `halo` neighbours on each side into one window (a VecScatter).
 // References: PETSc VecScatterCreate manual page; docs/performance.md ("MPI").
 #include <algorithm>
+#include "numerics/vec_kernels.hpp"
 #include "sph/sph.hpp"
 
 namespace csph {
@@ -138,6 +139,7 @@ static PetscErrorCode CreateWithHaloRoom(MPI_Comm comm, PetscInt n_own, PetscInt
   PetscCall(PetscObjectCompose((PetscObject)*U, "CsphHaloRoom", (PetscObject)container));
   PetscCall(PetscContainerDestroy(&container));
   PetscCall(VecSetOperation(*U, VECOP_DUPLICATE, (void (*)(void))DuplicateWithHaloRoom));
+  PetscCall(SetStateVecOps(*U));
   PetscFunctionReturn(0);
 }
 
@@ -166,6 +168,7 @@ PetscErrorCode SPHCreateState(const SPHContext *sph, Vec *U) {
   else {
     PetscCall(VecCreateMPI(sph->comm, NFIELDS * sph->n_owned(), NFIELDS * sph->n_global, U));
     PetscCall(VecSetBlockSize(*U, NFIELDS));
+    PetscCall(SetStateVecOps(*U)); // VecDuplicate copies the ops table: the integrators' vectors have them too
   }
   PetscCall(PetscObjectSetName((PetscObject)*U, "state"));
   PetscFunctionReturn(0);
