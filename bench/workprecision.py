@@ -7,8 +7,9 @@ between the bracketing refinements.
 
 wall_s is the summary line's time integration (setup and output excluded), serial. Writes
 bench/results/workprecision.csv and docs/figures/workprecision_<scene>.png.
-Usage: /usr/bin/python3 bench/workprecision.py [--max-refine 16] [--max-refine-toro1 64] [--plot-only]
-       [--scenes toro1,paper32] [--configs NAME;NAME] [--out FILE.csv]  (a partial study: CSV only, no plots)"""
+Usage: /usr/bin/python3 bench/workprecision.py [--max-refine 16] [--max-refine-toro1 64] [--repeat 1] [--plot-only]
+       [--scenes toro1,paper32] [--configs NAME;NAME] [--out FILE.csv]  (a partial study: CSV only, no plots)
+The full study of docs/performance.md: --max-refine 64 --repeat 5."""
 import argparse
 import csv
 import math
@@ -29,10 +30,11 @@ CONFIGS = {"default": [], "first order, rk/2a": ["-sph_reconstruct", "none", "-t
 # Athena++ figures of issue 7 (one core of this machine): (scene, cells, L1(rho), wall s)
 ATHENA = [("toro1", 800, 8.0e-4, 0.05), ("paper32", 1600, 3.5e-3, 0.05)]
 CSV_OUT = os.path.join(HERE, "results", "workprecision.csv")
+REPEAT_BELOW_S = 2.0  # --repeat: runs shorter than this are repeated, and the fastest time kept
 FIG = os.path.join(ROOT, "docs", "figures")
 
 
-def measure(max_refine, max_refine_toro1, scenes, configs, out):
+def measure(max_refine, max_refine_toro1, scenes, configs, out, repeat):
     rows = []
     for scene in scenes:
         extra = SCENES[scene]
@@ -41,7 +43,12 @@ def measure(max_refine, max_refine_toro1, scenes, configs, out):
             opts = CONFIGS[config]
             r = 1
             while r <= top:
-                s, cols, _ = T.run(["-scene", scene, "-scene_refine", str(r)] + extra + opts, csv_out=True)
+                args = ["-scene", scene, "-scene_refine", str(r)] + extra + opts
+                s, cols, _ = T.run(args, csv_out=True)
+                walls = [s["wall_s"]]
+                while len(walls) < repeat and s["wall_s"] < REPEAT_BELOW_S:  # the short runs scatter most, and cost least
+                    walls.append(T.run(args)[0]["wall_s"])
+                s["wall_s"] = min(walls)
                 row = {"scene": scene, "config": config, "refine": r, "n": int(s["n"]), "t": s["t"], "l1_rho": s["l1_rho"],
                        "l1v_rho": profile_metrics(cols)["l1v_rho"], "steps": int(s["steps"]), "rhs_evals": int(s["rhs_evals"]), "wall_s": s["wall_s"]}
                 rows.append(row)
@@ -115,6 +122,7 @@ if __name__ == "__main__":
     ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated")
     ap.add_argument("--configs", default=";".join(CONFIGS), help="semicolon-separated names of CONFIGS")
     ap.add_argument("--out", default=CSV_OUT, help="CSV file (default bench/results/workprecision.csv)")
+    ap.add_argument("--repeat", type=int, default=1, help="best of this many runs for every run shorter than %g s" % REPEAT_BELOW_S)
     args = ap.parse_args()
     configs = args.configs.split(";")
     for c in configs:
@@ -124,7 +132,7 @@ if __name__ == "__main__":
         with open(args.out) as f:
             rows = [{k: (v if k in ("scene", "config") else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]
     else:
-        rows = measure(args.max_refine, args.max_refine_toro1, args.scenes.split(","), configs, args.out)
+        rows = measure(args.max_refine, args.max_refine_toro1, args.scenes.split(","), configs, args.out, args.repeat)
     report(rows)
     if os.path.abspath(args.out) == os.path.abspath(CSV_OUT):
         plots(rows)
