@@ -97,13 +97,17 @@ def plots(rows):
             pts = sorted((r["wall_s"], r["l1_rho"], r["n"]) for r in rows if r["scene"] == scene and r["config"] == config)
             if not pts:
                 continue
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label="csph " + config)
+            line, = ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label="csph " + config)
             ax.annotate("n=%d" % pts[-1][2], (pts[-1][0], pts[-1][1]), fontsize=7)
+            if config == "default":  # the grid code's L1 is a volume integral: the like-for-like norm
+                vw = sorted((r["wall_s"], r["l1v_rho"]) for r in rows if r["scene"] == scene and r["config"] == config)
+                ax.loglog([p[0] for p in vw], [p[1] for p in vw], "o-", color=line.get_color(), mfc="none", alpha=0.6, lw=0.8,
+                          label="csph default, volume-weighted")
         for s, cells, l1, wall in ATHENA:
             if s == scene:
                 ax.loglog([wall], [l1], "k*", markersize=12, label="Athena++ PLM+HLLC, %d cells" % cells)
         ax.set_xlabel("wall time of the integration [s]")
-        ax.set_ylabel("L1(rho), mean over particles")
+        ax.set_ylabel("L1(rho): mean over particles, or volume-weighted")
         ax.set_title("%s: error against cost (serial)" % scene)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
