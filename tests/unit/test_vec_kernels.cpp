@@ -20,7 +20,7 @@ static PetscErrorCode Fill(Vec v, std::mt19937 &rng) {
   PetscFunctionReturn(0);
 }
 
-// Bits that differ between a and b (0: identical).
+// Entries whose bits differ between a and b (0: identical vectors).
 static PetscErrorCode DifferingEntries(Vec a, Vec b, PetscInt *count) {
   const PetscScalar *x, *y;
   PetscInt n;
