@@ -53,12 +53,13 @@ static PetscErrorCode StateMAXPY(Vec y, PetscInt nv, const PetscScalar *alpha, V
   PetscFunctionReturn(0);
 }
 
-// PETSc 3.18's VecOperation enum names only a few ops (VECOP_DUPLICATE, VECOP_VIEW, ...) and has no
-// VecGetOperation: the ops table of the private header is the documented way for implementations.
+// PETSc 3.18's VecOperation enum names only a few ops (VECOP_DUPLICATE, VECOP_VIEW, ...) and it has no
+// VecGetOperation, so the op is read and set in the ops table of the private header, as PETSc's own
+// vector types set theirs.
 PetscErrorCode SetStateVecOps(Vec U) {
   PetscFunctionBeginUser;
   if (U->ops->maxpy == StateMAXPY) PetscFunctionReturn(0);
-  PetscCheck(!petsc_maxpy || U->ops->maxpy == petsc_maxpy, PetscObjectComm((PetscObject)U), PETSC_ERR_PLIB, "state vectors of two types");
+  PetscCheck(!petsc_maxpy || U->ops->maxpy == petsc_maxpy, PetscObjectComm((PetscObject)U), PETSC_ERR_PLIB, "csph's VecMAXPY replaces one PETSc type's: the state vectors must all be of that type");
   petsc_maxpy = U->ops->maxpy;
   U->ops->maxpy = StateMAXPY;
   PetscFunctionReturn(0);

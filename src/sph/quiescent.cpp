@@ -41,7 +41,7 @@ static PetscInt SkipIdenticalEdges(const SPHContext *sph, const PetscScalar *u, 
     if (differ || material) break;
   }
   while (e + 1 < n && SameState(sph, u, e, e + 1)) ++e;
-  return std::min(e, std::max<PetscInt>(n - 1, 0));
+  return e; // < n: the blocks stop short of the last particle
 }
 
 static inline PetscInt NextDifferingEdge(const SPHContext *sph, const PetscScalar *u, PetscInt e) {
