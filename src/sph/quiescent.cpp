@@ -94,8 +94,11 @@ void SPHFindQuiescent(SPHContext *sph, const PetscScalar *u, bool enabled) {
   const PetscInt end_width = periodic ? k : 1;
   if (periodic || !QuietEnd(sph, u, 0)) Append(q.active, {0, end_width}, gap);
   if (!kernel) { // nearest neighbours: a differing edge (e, e + 1) disturbs particles e + 1 - k .. e + k
-    for (PetscInt e = NextDifferingEdge(sph, u, 0); e + 1 < n; e = NextDifferingEdge(sph, u, e + 1))
-      Append(q.active, {std::max<PetscInt>(0, e + 1 - k), std::min(n, e + 1 + k)}, gap);
+    for (PetscInt e = NextDifferingEdge(sph, u, 0); e + 1 < n; e = NextDifferingEdge(sph, u, e + 1)) {
+      const PetscInt first = e; // a run of differing edges first .. e: one window, as Append would merge them
+      while (e + 2 < n && !SameState(sph, u, e + 1, e + 2)) ++e;
+      Append(q.active, {std::max<PetscInt>(0, first + 1 - k), std::min(n, e + 1 + k)}, gap);
+    }
   } else { // kernel weights: every particle within D_i + D_max of a differing state
     PetscReal D_max = D(0);
     std::vector<PetscInt> &edges = q.edges; // each run of identical states touches a differing edge: D_max from their ends

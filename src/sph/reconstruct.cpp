@@ -10,17 +10,20 @@
 namespace csph {
 
 // Limited slope from the backward and forward slopes a, b (zero at extrema). Selects, not branches:
-// the interior loop below vectorises.
+// the interior loop below vectorises. The minima are comparisons, not std::fmin: gcc keeps fmin a
+// library call (its NaN rule), which stopped the loop vectorising; where a * b > 0 neither slope is
+// NaN and both give the same bits.
+static inline PetscReal Smaller(PetscReal x, PetscReal y) { return x < y ? x : y; }
 template <LimiterType T> static inline PetscReal Limit(PetscReal a, PetscReal b);
 template <> inline PetscReal Limit<LIMITER_MINMOD>(PetscReal a, PetscReal b) {
-  return a * b > 0 ? std::copysign(std::fmin(std::fabs(a), std::fabs(b)), a) : 0.0;
+  return a * b > 0 ? std::copysign(Smaller(std::fabs(a), std::fabs(b)), a) : 0.0;
 }
 template <> inline PetscReal Limit<LIMITER_VANLEER>(PetscReal a, PetscReal b) {
   const PetscReal ab = a * b;
   return ab > 0 ? 2.0 * ab / (a + b) : 0.0;
 }
 template <> inline PetscReal Limit<LIMITER_MC>(PetscReal a, PetscReal b) {
-  const PetscReal m = std::fmin(std::fmin(2.0 * std::fabs(a), 2.0 * std::fabs(b)), 0.5 * std::fabs(a + b));
+  const PetscReal m = Smaller(Smaller(2.0 * std::fabs(a), 2.0 * std::fabs(b)), 0.5 * std::fabs(a + b));
   return a * b > 0 ? std::copysign(m, a) : 0.0;
 }
 
