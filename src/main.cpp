@@ -103,7 +103,7 @@ struct RunCtx {
   SPHContext sph;
   Vec last_good = nullptr;   // the last accepted state, kept so a failed run loses nothing
   PetscReal last_good_t = 0;
-  char failure[512] = "";    // what went wrong, where and when
+  char failure[1024] = "";   // what went wrong, where and when
   bool failed = false;       // the run stopped and said so
   char stage_failure[512] = ""; // the last stage the domain check rejected
   Scene scene;
@@ -174,8 +174,8 @@ static PetscErrorCode PostStep(TS ts) {
     PetscFunctionReturn(0);
   }
   if (dt < run->dt_floor && t < run->t_final) {
-    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "the step size collapsed to dt = %g, below the floor %g (-sph_dt_floor) at t = %.10g", (double)dt,
-                            (double)run->dt_floor, (double)t));
+    PetscCall(PetscSNPrintf(run->failure, sizeof(run->failure), "the step size collapsed to dt = %g, below the floor %g (-sph_dt_floor) at t = %.10g%s%s", (double)dt,
+                            (double)run->dt_floor, (double)t, run->stage_failure[0] ? "; the last rejected stage: " : "", run->stage_failure));
     PetscCall(TSSetConvergedReason(ts, TS_DIVERGED_STEP_REJECTED));
   }
   run->retries = 0;
@@ -207,8 +207,10 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
       if (*accept) PetscFunctionReturn(0); // else the diagnosis below says what and where
     }
   }
-  PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept));
-  if (!*accept) PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));
+  PetscCall(CsphTSCheckState(ts, t, Y, accept)); // memoised: ARKODE has checked this stage already
+  if (*accept) PetscFunctionReturn(0);
+  PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept)); // what is wrong, and where
+  PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));
   PetscFunctionReturn(0);
 }
 

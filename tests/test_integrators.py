@@ -198,4 +198,12 @@ T.check("-sph_adapt_error without an embedded pair is refused", proc.returncode 
 # --- the step-size floor
 _, _, proc = T.run(["-scene", "toro1", "-scene_refine", "0.25", "-sph_dt_floor", "0.1"], expect_fail=True)
 T.check("a step below -sph_dt_floor stops the run with a message", proc.returncode == 1 and "below the floor" in proc.stdout + proc.stderr)
+# adaptive ARKODE far above the bound (docs/stability.md, "Stability map"): an accepted step leaves two
+# particles at the centre a round-off apart, every later stage crosses them and the step collapses;
+# the stop names the particles of the last rejected stage
+_, _, proc = T.run(P32[:4] + ["-sph_cfl", "4", "-ts_type", "arkode", "-ts_rtol", "1", "-ts_atol", "1"], expect_fail=True)
+out = proc.stdout + proc.stderr
+crossed = re.search(r"below the floor.*the last rejected stage: particles (\d+) and (\d+) crossed", out)
+T.check("a collapsed ARKODE step names the crossing particles (%s)" % (crossed.group(0)[-40:] if crossed else "no match"),
+        proc.returncode == 1 and crossed is not None and 100 <= int(crossed.group(1)) < 150)
 T.finish()

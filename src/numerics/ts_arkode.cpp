@@ -141,8 +141,10 @@ PetscErrorCode MakeFSALIfNeeded(ARKodeButcherTable *B, PetscBool *augmented) {
 PetscErrorCode EvaluateStage(TS ts, PetscReal t, Vec Y, Vec F, PetscBool *admissible) {
   TS_ARKode *ark = GetData(ts);
   PetscFunctionBeginUser;
+  PetscBool domain_ok;
   PetscCall(CsphTSCheckState(ts, t, Y, admissible));
-  if (*admissible) PetscCall(TSFunctionDomainError(ts, t, Y, admissible));
+  PetscCall(TSFunctionDomainError(ts, t, Y, &domain_ok)); // also on a rejected stage: the application may say what is wrong
+  *admissible = (PetscBool)(*admissible && domain_ok);
   if (!*admissible) {
     ark->stage_rejected = PETSC_TRUE;
     ark->stage_reject_time = t;
