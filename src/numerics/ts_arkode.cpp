@@ -12,6 +12,7 @@
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_petsc.h>
 
+#include "numerics/nvector_ops.hpp"
 #include "numerics/stable_dt.hpp"
 
 static_assert(sizeof(realtype) == sizeof(PetscReal), "SUNDIALS and PETSc must use the same real type");
@@ -241,6 +242,7 @@ PetscErrorCode ARKodeCreateMemory(TS ts) {
   PetscCheck(SUNContext_Create(&ark->comm, &ark->sunctx) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "SUNContext_Create failed");
   ark->y = N_VMake_Petsc(ts->vec_sol, ark->sunctx);
   PetscCheck(ark->y, PETSC_COMM_SELF, PETSC_ERR_LIB, "N_VMake_Petsc failed");
+  PetscCall(csph::SetStateNVectorOps(ark->y)); // fused sums through VecMAXPY, a faster error norm; clones inherit them
   ark->mem = ERKStepCreate(ARKodeRHS, ts->ptime, ark->y, ark->sunctx);
   PetscCheck(ark->mem, PETSC_COMM_SELF, PETSC_ERR_LIB, "ERKStepCreate failed");
   PetscCall(ARKodeCheck(ERKStepSetUserData(ark->mem, ts), "ERKStepSetUserData"));

@@ -1,12 +1,14 @@
 // Unit test of the TS type "arkode" (numerics/ts_arkode): accuracy, exact final time, agreement with
-// PETSc's TSRK 4, temporal order of RK4/SSPRK3, the stable-step bound, state-check failures, statistics.
+// PETSc's TSRK 4, temporal order of RK4/SSPRK3, the stable-step bound, state-check failures, statistics, csph's N_Vector operations.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 #include <petscts.h>
+#include <petsc/private/petscimpl.h> // PetscObjectStateGet
 
 #include "check.hpp"
+#include "numerics/nvector_ops.hpp"
 #include "numerics/stable_dt.hpp"
 #include "numerics/ts_arkode.hpp"
 
@@ -338,6 +340,50 @@ PetscErrorCode RunTests() {
       worst_defect = PetscMax(worst_defect, orders[i] - std::log2(e1 / e2));
     }
     csph_test::truth("(j) fixed step: every ARKODE table within 0.5 of its order or better", worst_defect < 0.5);
+  }
+
+  // (l) csph's N_Vector operations (numerics/nvector_ops): the WRMS norm against a long-double sum
+  // and nvector_petsc's own, the Vec's object state untouched, clones inheriting every op
+  {
+    MPI_Comm comm = PETSC_COMM_WORLD;
+    SUNContext sunctx;
+    PetscCheck(SUNContext_Create(&comm, &sunctx) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "SUNContext_Create failed");
+    const PetscInt n = 1003; // not a multiple of 4: the tail of the four partial sums
+    Vec X, W;
+    PetscCall(VecCreateSeq(PETSC_COMM_SELF, n, &X));
+    PetscCall(VecDuplicate(X, &W));
+    PetscScalar *x, *w;
+    PetscCall(VecGetArray(X, &x));
+    PetscCall(VecGetArray(W, &w));
+    long double sum = 0;
+    for (PetscInt i = 0; i < n; i++) { // magnitudes over six decades, as the fields of a state
+      x[i] = std::sin(1.0 + i) * std::pow(1e3, (double)(i % 3) - 1.0);
+      w[i] = 1.0 / (1e-4 + std::fabs(std::cos(0.5 * i)));
+      sum += (long double)x[i] * w[i] * x[i] * w[i];
+    }
+    PetscCall(VecRestoreArray(X, &x));
+    PetscCall(VecRestoreArray(W, &w));
+    N_Vector nx = N_VMake_Petsc(X, sunctx), nw = N_VMake_Petsc(W, sunctx);
+    const PetscReal library = N_VWrmsNorm_Petsc(nx, nw);
+    PetscCall(csph::SetStateNVectorOps(nx));
+    PetscObjectState before, after;
+    PetscCall(PetscObjectStateGet((PetscObject)X, &before));
+    const PetscReal ours = N_VWrmsNorm(nx, nw);
+    PetscCall(PetscObjectStateGet((PetscObject)X, &after));
+    const PetscReal exact = (PetscReal)std::sqrt(sum / n);
+    csph_test::rel("(l) csph's WRMS norm against a long-double sum", ours, exact, 1e-14);
+    csph_test::rel("(l) csph's WRMS norm against nvector_petsc's", ours, library, 1e-14);
+    csph_test::truth("(l) the norm reads the arrays: the Vec's object state is unchanged", before == after);
+    N_Vector clone = N_VClone(nx);
+    csph_test::truth("(l) a clone has csph's norm and the fused linear combination",
+                     clone->ops->nvwrmsnorm == nx->ops->nvwrmsnorm && clone->ops->nvwsqrsumlocal == nx->ops->nvwsqrsumlocal &&
+                       clone->ops->nvlinearcombination != nullptr);
+    N_VDestroy(clone);
+    N_VDestroy(nx);
+    N_VDestroy(nw);
+    PetscCall(VecDestroy(&X));
+    PetscCall(VecDestroy(&W));
+    SUNContext_Free(&sunctx);
   }
   PetscFunctionReturn(0);
 }
