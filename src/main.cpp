@@ -207,7 +207,7 @@ static PetscErrorCode DomainCheck(TS ts, PetscReal t, Vec Y, PetscBool *accept) 
       if (*accept) PetscFunctionReturn(0); // else the diagnosis below says what and where
     }
   }
-  PetscCall(CsphTSCheckState(ts, t, Y, accept)); // memoised: ARKODE has checked this stage already
+  PetscCall(CsphTSCheckState(ts, t, Y, accept)); // memoised: a stage ARKODE has just checked is not checked again
   if (*accept) PetscFunctionReturn(0);
   PetscCall(SPHDiagnose(&run->sph, Y, msg, sizeof(msg), accept)); // what is wrong, and where
   PetscCall(PetscSNPrintf(run->stage_failure, sizeof(run->stage_failure), "%s in a stage at t = %.10g", msg, (double)t));

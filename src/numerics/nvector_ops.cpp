@@ -6,8 +6,8 @@
 
 namespace csph {
 
-// sum_i (x_i w_i)^2 over the local entries, in four interleaved partial sums: nvector_petsc's loop is
-// one chain of dependent additions, ~20% of an ARKODE step at n = 1500 (`perf`). The order is
+// sum_i (x_i w_i)^2 over the local entries, in four interleaved partial sums: nvector_petsc's scalar
+// loop, one chain of dependent additions, was ~40% of an adaptive ARKODE step at n = 1500. The order is
 // fixed by the code (no reassociation), so the norm is reproducible; it differs from the single
 // chain only in round-off, and it only steers ARKODE's step size.
 static sunrealtype WSqrSumLocal(N_Vector x, N_Vector w) {
