@@ -3,8 +3,10 @@
 L1(rho) of the default sits at n = 1500, particle by particle (the particle inside each shock, the two
 ahead of it, the free-surface fans, the foot of their heads, the wall-heating pair, the spike beside
 it, the rest of the plateaus); which particle sets the CFL bound D/(c + max|v_i - v_j|) at the end;
-and the step choices that were tried: steps at n = 1000, L1v(rho) at n = 4000, L1(rho) at n = 16000.
-Writes bench/results/paper32_budget.csv. Usage: /usr/bin/python3 bench/paper32_budget.py [--no-configs]"""
+and the step choices that were tried: steps at n = 1000, L1v(rho) at n = 4000, L1(rho) at n = 16000;
+how large the time error is (L1v(rho) of rk 3bs against C at n = 1500 and 8000, rk 2a at n = 1500,
+and where C = 0.6 adds error at n = 16000). Writes bench/results/paper32_budget.csv.
+Usage: /usr/bin/python3 bench/paper32_budget.py [--no-configs]   (about 2 minutes)"""
 import argparse
 import math
 import os
@@ -94,8 +96,35 @@ def main():
             print("  %-28s %6d  %.3e  %.3e" % (name, s1["steps"], l1v4, s16["l1_rho"]), flush=True)
             rows += [{"part": name, "item": "steps n=1000", "value": s1["steps"]}, {"part": name, "item": "L1v n=4000", "value": l1v4},
                      {"part": name, "item": "L1 n=16000", "value": s16["l1_rho"]}]
+        rows += time_error()
     write_csv(CSV_OUT, rows)
     print("wrote", CSV_OUT)
+
+
+def time_error():
+    """L1v(rho) against the CFL number: is the default's error spatial, and what a larger step adds."""
+    rows = []
+    print("\nTime error: L1v(rho) at n = 1500 against C (rk 3bs; rk 2a at C = 0.3 and 0.05)")
+    for ts, cfl in [("3bs", c) for c in (0.03, 0.1, 0.2, 0.3, 0.5)] + [("2a", 0.3), ("2a", 0.05)]:
+        s, cols, _ = T.run(["-scene", "paper32", "-scene_refine", "1.5", "-ts_rk_type", ts, "-sph_cfl", repr(cfl)], csv_out=True)
+        l1v = profile_metrics(cols)["l1v_rho"]
+        print("  rk %-3s C = %-4g steps %6d  L1v %.4e" % (ts, cfl, s["steps"], l1v))
+        rows.append({"part": "time error n=1500", "item": "rk %s C=%g L1v" % (ts, cfl), "value": l1v})
+    for cfl in (0.3, 0.5):
+        s, cols, _ = T.run(["-scene", "paper32", "-scene_refine", "8", "-sph_cfl", repr(cfl)], csv_out=True)
+        l1v = profile_metrics(cols)["l1v_rho"]
+        print("  n = 8000, C = %g: steps %d  L1v %.4e" % (cfl, s["steps"], l1v))
+        rows += [{"part": "time error n=8000", "item": "C=%g L1v" % cfl, "value": l1v}, {"part": "time error n=8000", "item": "C=%g steps" % cfl, "value": s["steps"]}]
+    print("n = 16000: contributions to L1v(rho) (share x L1v, both halves)")
+    parts = {"shocks (inside and two ahead)": ("particle inside each shock", "two particles ahead of each shock"), "fans": ("free-surface fans",),
+             "wall-heating pair and spike": ("wall-heating pair", "spike beside it"), "rest (the plateaus)": ("rest (mostly the plateaus)",)}
+    for cfl in (0.3, 0.6):
+        _, cols, _ = T.run(["-scene", "paper32", "-scene_refine", "16", "-sph_cfl", repr(cfl)], csv_out=True)
+        shares, l1v, _, _ = budget(cols)
+        line = ", ".join("%s %.2e" % (k, l1v * sum(shares[g] for g in groups)) for k, groups in parts.items())
+        print("  C = %g: L1v %.3e: %s" % (cfl, l1v, line))
+        rows += [{"part": "n=16000 C=%g" % cfl, "item": k, "value": l1v * sum(shares[g] for g in groups)} for k, groups in parts.items()]
+    return rows
 
 
 if __name__ == "__main__":
