@@ -130,7 +130,10 @@ def break_scene(rng, keys, extra, regions):
     elif choice == 11:
         del keys["-scene_region%d" % k]; what = "missing region %d" % k
     elif choice == 12:
-        keys[rng.choice(["-scene_bc_left", "-scene_bc_right"])] = rng.choice(["periodic", "sticky", "", "vacuum"]); what = "bad boundary"
+        side = rng.choice(["-scene_bc_left", "-scene_bc_right"])
+        other = keys.get("-scene_bc_right" if side == "-scene_bc_left" else "-scene_bc_left")
+        # "periodic" is invalid only against a non-periodic other end (both periodic is a valid scene)
+        keys[side] = rng.choice(["sticky", "", "vacuum"] + ([] if other == "periodic" else ["periodic"])); what = "bad boundary"
     elif choice == 13:
         extra += ["-sph_cfl", rng.choice(["0", "-0.1", "nan", "inf", "abc"])]; what = "sph_cfl %s" % extra[-1]
     elif choice == 14:
