@@ -1,5 +1,5 @@
 // csph's N_Vector operations for ARKODE on PETSc vectors (nvector_ops.hpp).
-// References: SUNDIALS 6.4 NVECTOR interface (N_VWrmsNorm, N_VWSqrSumLocal, N_VEnableFusedOps_Petsc).
+// References: SUNDIALS 6.4 NVECTOR interface (N_VWrmsNorm, N_VWSqrSumLocal, N_VEnableFusedOps_Petsc); ARKODE arkEwtSetSS.
 #include "numerics/nvector_ops.hpp"
 #include <cmath>
 #include <petscvec.h>
@@ -40,6 +40,28 @@ static sunrealtype WrmsNorm(N_Vector x, N_Vector w) {
   PetscReal sum = WSqrSumLocal(x, w), global;
   PetscCallAbort(comm, MPIU_Allreduce(&sum, &global, 1, MPIU_REAL, MPIU_SUM, comm));
   return std::sqrt(global / (PetscReal)N);
+}
+
+PetscErrorCode ErrorWeights(Vec y, PetscReal rtol, PetscReal atol, Vec ewt, PetscBool *positive) {
+  const PetscScalar *yd;
+  PetscScalar *wd;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetLocalSize(y, &n));
+  PetscCall(VecGetArrayRead(y, &yd));
+  PetscCall(VecGetArrayWrite(ewt, &wd));
+  PetscReal smallest = PETSC_MAX_REAL;
+#pragma omp simd reduction(min : smallest) // a minimum is exact in any order; each weight is one division
+  for (PetscInt i = 0; i < n; ++i) {
+    const PetscReal tol = std::fabs(yd[i]) * rtol + atol; // VecAbs, VecScale, VecShift
+    smallest = tol < smallest ? tol : smallest;
+    wd[i] = 1.0 / tol; // VecReciprocal
+  }
+  PetscCall(VecRestoreArrayRead(y, &yd));
+  PetscCall(VecRestoreArrayWrite(ewt, &wd));
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &smallest, 1, MPIU_REAL, MPIU_MIN, PetscObjectComm((PetscObject)y)));
+  *positive = smallest > 0 ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode SetStateNVectorOps(N_Vector y) {

@@ -56,6 +56,7 @@ struct TS_ARKode {
 
   // set by the callbacks ARKODE calls
   PetscErrorCode callback_ierr = 0;
+  PetscReal rtol = 0, atol = 0; // scalar tolerances: ARKodeErrorWeights
   PetscBool stage_rejected = PETSC_FALSE;
   PetscReal stage_reject_time = 0;
   long n_inadmissible = 0;
@@ -168,6 +169,18 @@ int ARKodeRHS(realtype t, N_Vector y, N_Vector ydot, void *ctx) {
   return admissible ? 0 : 1;
 }
 
+int ARKodeErrorWeights(N_Vector y, N_Vector ewt, void *ctx) {
+  TS ts = static_cast<TS>(ctx);
+  TS_ARKode *ark = GetData(ts);
+  PetscBool positive;
+  PetscErrorCode ierr = csph::ErrorWeights(N_VGetVector_Petsc(y), ark->rtol, ark->atol, N_VGetVector_Petsc(ewt), &positive);
+  if (ierr) {
+    ark->callback_ierr = ierr;
+    return -1;
+  }
+  return positive ? 0 : -1; // ARKODE then stops: a zero absolute tolerance at y_i = 0
+}
+
 PetscErrorCode EvaluateStableDt(TS ts, Vec Y, realtype *hstab) {
   PetscReal dt_max;
   PetscFunctionBeginUser;
@@ -257,8 +270,10 @@ PetscErrorCode ARKodeCreateMemory(TS ts) {
       N_Vector nv_atol = N_VMake_Petsc(vatol, ark->sunctx); // ARKODE copies it
       PetscCall(ARKodeCheck(ERKStepSVtolerances(ark->mem, rtol, nv_atol), "ERKStepSVtolerances"));
       N_VDestroy(nv_atol);
-    } else {
-      PetscCall(ARKodeCheck(ERKStepSStolerances(ark->mem, rtol, atol), "ERKStepSStolerances"));
+    } else { // ARKODE's weights for scalar tolerances, in one pass (numerics/nvector_ops.hpp)
+      ark->rtol = rtol;
+      ark->atol = atol;
+      PetscCall(ARKodeCheck(ERKStepWFtolerances(ark->mem, ARKodeErrorWeights), "ERKStepWFtolerances"));
     }
     PetscCall(ARKodeCheck(ERKStepSetStabilityFn(ark->mem, ARKodeStableDt, ts), "ERKStepSetStabilityFn"));
     PetscCall(ARKodeCheck(ERKStepSetCFLFraction(ark->mem, kCflFraction), "ERKStepSetCFLFraction"));

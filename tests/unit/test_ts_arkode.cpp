@@ -379,6 +379,29 @@ PetscErrorCode RunTests() {
                      clone->ops->nvwrmsnorm == nx->ops->nvwrmsnorm && clone->ops->nvwsqrsumlocal == nx->ops->nvwsqrsumlocal &&
                        clone->ops->nvlinearcombination != nullptr);
     N_VDestroy(clone);
+
+    // the error weights in one pass: the same bits as ARKODE's five (nvector_petsc's ops, as arkEwtSetSS)
+    const PetscReal rtol = 1e-4, atol = 1e-7;
+    Vec E;
+    PetscCall(VecDuplicate(X, &E));
+    PetscBool positive;
+    PetscCall(csph::ErrorWeights(X, rtol, atol, E, &positive));
+    N_Vector tmp = N_VClone(nw);
+    N_VAbs_Petsc(nx, tmp);
+    N_VScale_Petsc(rtol, tmp, tmp);
+    N_VAddConst_Petsc(tmp, atol, tmp);
+    N_VInv_Petsc(tmp, nw); // W now holds ARKODE's weights
+    PetscBool same;
+    PetscCall(VecEqual(E, W, &same));
+    csph_test::truth("(l) error weights: the same bits as N_VAbs, N_VScale, N_VAddConst, N_VInv", same && positive);
+    PetscScalar *xa;
+    PetscCall(VecGetArray(X, &xa));
+    xa[7] = 0; // with atol = 0 that weight would be infinite: ARKODE's own check refuses it
+    PetscCall(VecRestoreArray(X, &xa));
+    PetscCall(csph::ErrorWeights(X, rtol, 0.0, E, &positive));
+    csph_test::truth("(l) error weights: atol = 0 at y_i = 0 is reported", !positive);
+    N_VDestroy(tmp);
+    PetscCall(VecDestroy(&E));
     N_VDestroy(nx);
     N_VDestroy(nw);
     PetscCall(VecDestroy(&X));
