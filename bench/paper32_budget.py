@@ -4,9 +4,10 @@ L1(rho) of the default sits at n = 1500, particle by particle (the particle insi
 ahead of it, the free-surface fans, the foot of their heads, the wall-heating pair, the spike beside
 it, the rest of the plateaus); which particle sets the CFL bound D/(c + max|v_i - v_j|) at the end;
 and the step choices that were tried: steps at n = 1000, L1v(rho) at n = 4000, L1(rho) at n = 16000;
-how large the time error is (L1v(rho) of rk 3bs against C at n = 1500 and 8000, rk 2a at n = 1500,
+how large the time error is (L1v(rho) of rk 3bs against C at n = 1500 and 8000, C = 0.5 at n = 16000
+and 32000, rk 2a at n = 1500,
 and where C = 0.6 adds error at n = 16000). Writes bench/results/paper32_budget.csv.
-Usage: /usr/bin/python3 bench/paper32_budget.py [--no-configs]   (about 2 minutes)"""
+Usage: /usr/bin/python3 bench/paper32_budget.py [--no-configs]   (about 3 minutes)"""
 import argparse
 import math
 import os
@@ -115,6 +116,11 @@ def time_error():
         l1v = profile_metrics(cols)["l1v_rho"]
         print("  n = 8000, C = %g: steps %d  L1v %.4e" % (cfl, s["steps"], l1v))
         rows += [{"part": "time error n=8000", "item": "C=%g L1v" % cfl, "value": l1v}, {"part": "time error n=8000", "item": "C=%g steps" % cfl, "value": s["steps"]}]
+    for refine in (16, 32):  # C = 0.5 at high resolution (the default's figures: bench/results/workprecision.csv)
+        s, cols, _ = T.run(["-scene", "paper32", "-scene_refine", str(refine), "-sph_cfl", "0.5"], csv_out=True)
+        l1v = profile_metrics(cols)["l1v_rho"]
+        print("  n = %d, C = 0.5: steps %d  L1v %.4e  L1 %.4e" % (s["n"], s["steps"], l1v, s["l1_rho"]))
+        rows += [{"part": "time error n=%d" % s["n"], "item": "C=0.5 L1v", "value": l1v}, {"part": "time error n=%d" % s["n"], "item": "C=0.5 L1", "value": s["l1_rho"]}]
     print("n = 16000: contributions to L1v(rho) (share x L1v, both halves)")
     parts = {"shocks (inside and two ahead)": ("particle inside each shock", "two particles ahead of each shock"), "fans": ("free-surface fans",),
              "wall-heating pair and spike": ("wall-heating pair", "spike beside it"), "rest (the plateaus)": ("rest (mostly the plateaus)",)}
