@@ -5,7 +5,7 @@ ahead of it, the free-surface fans, the foot of their heads, the wall-heating pa
 it, the rest of the plateaus); which particle sets the CFL bound D/(c + max|v_i - v_j|) at the end;
 and the step choices that were tried: steps at n = 1000, L1v(rho) at n = 4000, L1(rho) at n = 16000;
 how large the time error is (L1v(rho) of rk 3bs against C at n = 1500 and 8000, C = 0.5 at n = 16000
-and 32000, rk 2a at n = 1500,
+and 32000, C = 0.8 and 1.0 near the target error, rk 2a at n = 1500,
 and where C = 0.6 adds error at n = 16000). Writes bench/results/paper32_budget.csv.
 Usage: /usr/bin/python3 bench/paper32_budget.py [--no-configs]   (about 3 minutes)"""
 import argparse
@@ -121,6 +121,13 @@ def time_error():
         l1v = profile_metrics(cols)["l1v_rho"]
         print("  n = %d, C = 0.5: steps %d  L1v %.4e  L1 %.4e" % (s["n"], s["steps"], l1v, s["l1_rho"]))
         rows += [{"part": "time error n=%d" % s["n"], "item": "C=0.5 L1v", "value": l1v}, {"part": "time error n=%d" % s["n"], "item": "C=0.5 L1", "value": s["l1_rho"]}]
+    print("Larger steps near the target error (L1v 3.5e-3): n = 1000, 1500, 2000")
+    for cfl in (0.8, 1.0):
+        for refine in (1, 1.5, 2):
+            s, cols, _ = T.run(["-scene", "paper32", "-scene_refine", repr(refine), "-sph_cfl", repr(cfl)], csv_out=True)
+            l1v = profile_metrics(cols)["l1v_rho"]
+            print("  C = %g, n = %d: steps %d  L1v %.4e  wall %.4f s" % (cfl, s["n"], s["steps"], l1v, s["wall_s"]))
+            rows.append({"part": "large steps C=%g" % cfl, "item": "L1v n=%d" % s["n"], "value": l1v})
     print("n = 16000: contributions to L1v(rho) (share x L1v, both halves)")
     parts = {"shocks (inside and two ahead)": ("particle inside each shock", "two particles ahead of each shock"), "fans": ("free-surface fans",),
              "wall-heating pair and spike": ("wall-heating pair", "spike beside it"), "rest (the plateaus)": ("rest (mostly the plateaus)",)}
