@@ -1,6 +1,7 @@
-// VecMAXPY of csph's state vectors (y += sum_j alpha_j x_j: every TSRK stage and step is one), in loops
-// the compiler vectorises, with the sums grouped and ordered as PETSc 3.18's VecMAXPY_Seq, so the same bits.
-// References: PETSc manual pages VecMAXPY, VecSetOperation; docs/performance.md ("The hot loop").
+// VecMAXPY, VecAXPY and VecAXPBYPCZ of csph's state vectors (every TSRK stage and step is a VecMAXPY;
+// TSSSP's stages and ARKODE's sums are VecAXPY and VecAXPBYPCZ), in loops the compiler vectorises,
+// with the sums grouped and ordered as PETSc 3.18's _Seq kernels, so the same bits.
+// References: PETSc manual pages VecMAXPY, VecAXPY, VecAXPBYPCZ, VecSetOperation; docs/performance.md ("The hot loop").
 #include "numerics/vec_kernels.hpp"
 #include <petsc/private/vecimpl.h>
 
@@ -53,6 +54,61 @@ static PetscErrorCode StateMAXPY(Vec y, PetscInt nv, const PetscScalar *alpha, V
   PetscFunctionReturn(0);
 }
 
+// y += alpha x, as PETSc's VecAXPY_Seq: nothing for alpha = 0, else the BLAS axpy y_i + alpha x_i
+// (the reference BLAS Debian links: one multiply, one add per entry; an FMA BLAS would round once).
+static void Axpy(PetscInt n, PetscScalar *__restrict y, PetscScalar alpha, const PetscScalar *__restrict x) {
+  for (PetscInt i = 0; i < n; ++i) y[i] = y[i] + alpha * x[i];
+}
+
+// VecAXPY refuses x = y, so the loop's restrict holds.
+static PetscErrorCode StateAXPY(Vec y, PetscScalar alpha, Vec x) {
+  PetscScalar *yy;
+  const PetscScalar *xx;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  if (alpha == (PetscScalar)0.0) PetscFunctionReturn(0);
+  PetscCall(VecGetLocalSize(y, &n));
+  PetscCall(VecGetArrayRead(x, &xx));
+  PetscCall(VecGetArray(y, &yy));
+  Axpy(n, yy, alpha, xx);
+  PetscCall(VecRestoreArrayRead(x, &xx));
+  PetscCall(VecRestoreArray(y, &yy));
+  PetscCall(PetscLogFlops(2.0 * n));
+  PetscFunctionReturn(0);
+}
+
+// z = alpha x + beta y + gamma z with VecAXPBYPCZ_Seq's four cases and their expressions
+static void Axpbypcz(PetscInt n, PetscScalar *__restrict z, PetscScalar alpha, PetscScalar beta, PetscScalar gamma, const PetscScalar *__restrict x,
+                     const PetscScalar *__restrict y) {
+  if (alpha == (PetscScalar)1.0) {
+    for (PetscInt i = 0; i < n; ++i) z[i] = x[i] + beta * y[i] + gamma * z[i];
+  } else if (gamma == (PetscScalar)1.0) {
+    for (PetscInt i = 0; i < n; ++i) z[i] = alpha * x[i] + beta * y[i] + z[i];
+  } else if (gamma == (PetscScalar)0.0) {
+    for (PetscInt i = 0; i < n; ++i) z[i] = alpha * x[i] + beta * y[i];
+  } else {
+    for (PetscInt i = 0; i < n; ++i) z[i] = alpha * x[i] + beta * y[i] + gamma * z[i];
+  }
+}
+
+// VecAXPBYPCZ refuses x, y, z that are not distinct, so the loops' restrict holds.
+static PetscErrorCode StateAXPBYPCZ(Vec z, PetscScalar alpha, PetscScalar beta, PetscScalar gamma, Vec x, Vec y) {
+  const PetscScalar *xx, *yy;
+  PetscScalar *zz;
+  PetscInt n;
+  PetscFunctionBeginUser;
+  PetscCall(VecGetLocalSize(z, &n));
+  PetscCall(VecGetArrayRead(x, &xx));
+  PetscCall(VecGetArrayRead(y, &yy));
+  PetscCall(VecGetArray(z, &zz));
+  Axpbypcz(n, zz, alpha, beta, gamma, xx, yy);
+  PetscCall(VecRestoreArrayRead(x, &xx));
+  PetscCall(VecRestoreArrayRead(y, &yy));
+  PetscCall(VecRestoreArray(z, &zz));
+  PetscCall(PetscLogFlops(4.0 * n));
+  PetscFunctionReturn(0);
+}
+
 // PETSc 3.18's VecOperation enum names only a few ops (VECOP_DUPLICATE, VECOP_VIEW, ...) and it has no
 // VecGetOperation, so the op is read and set in the ops table of the private header, as PETSc's own
 // vector types set theirs.
@@ -62,9 +118,11 @@ PetscErrorCode SetStateVecOps(Vec U) {
   PetscCheck(!petsc_maxpy || U->ops->maxpy == petsc_maxpy, PetscObjectComm((PetscObject)U), PETSC_ERR_PLIB, "csph's VecMAXPY replaces one PETSc type's: the state vectors must all be of that type");
   petsc_maxpy = U->ops->maxpy;
   U->ops->maxpy = StateMAXPY;
+  U->ops->axpy = StateAXPY;
+  U->ops->axpbypcz = StateAXPBYPCZ;
   PetscFunctionReturn(0);
 }
 
-bool HasStateVecOps(Vec U) { return U->ops->maxpy == StateMAXPY; }
+bool HasStateVecOps(Vec U) { return U->ops->maxpy == StateMAXPY && U->ops->axpy == StateAXPY && U->ops->axpbypcz == StateAXPBYPCZ; }
 
 } // namespace csph

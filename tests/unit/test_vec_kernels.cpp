@@ -1,6 +1,7 @@
-// csph's VecMAXPY for the state vectors (numerics/vec_kernels.cpp) against PETSc's own: the same bits
-// for 1 ... 9 vectors (every grouping of PETSc's: the remainder of nv / 4, then fours), an odd length,
-// cancelling terms, and duplicates that inherit the op (the integrators' work vectors).
+// csph's VecMAXPY, VecAXPY and VecAXPBYPCZ for the state vectors (numerics/vec_kernels.cpp) against
+// PETSc's own: the same bits for 1 ... 9 vectors (every grouping of PETSc's: the remainder of nv / 4,
+// then fours), an odd length, cancelling terms, every case of VecAXPBYPCZ_Seq, and duplicates that
+// inherit the ops (the integrators' work vectors).
 #include <petscvec.h>
 #include <cstring>
 #include <random>
@@ -46,7 +47,7 @@ int main(int argc, char **argv) {
   PetscCall(csph::SetStateVecOps(state));
   PetscCall(VecDuplicate(state, &ours)); // must inherit the op, as TS's work vectors do
   PetscCall(VecCreateMPI(PETSC_COMM_WORLD, n, PETSC_DETERMINE, &plain));
-  csph_test::truth("a duplicate of a state vector has csph's VecMAXPY", csph::HasStateVecOps(ours));
+  csph_test::truth("a duplicate of a state vector has csph's vector ops", csph::HasStateVecOps(ours));
   csph_test::truth("a plain PETSc vector has PETSc's", !csph::HasStateVecOps(plain));
   for (Vec &v : x) {
     PetscCall(VecDuplicate(plain, &v));
@@ -74,6 +75,27 @@ int main(int argc, char **argv) {
     PetscInt differ;
     PetscCall(DifferingEntries(plain, ours, &differ));
     csph_test::near("VecMAXPY with cancelling terms: entries that differ from PETSc's", (double)differ, 0, 0);
+  }
+  for (const PetscScalar alpha : {0.0, 1.0, -0.37, 1e-17}) { // VecAXPY: alpha = 0 and 1 are special cases in PETSc or BLAS
+    PetscCall(Fill(plain, rng));
+    PetscCall(VecCopy(plain, ours));
+    PetscCall(VecAXPY(plain, alpha, x[0]));
+    PetscCall(VecAXPY(ours, alpha, x[0]));
+    PetscInt differ;
+    PetscCall(DifferingEntries(plain, ours, &differ));
+    std::snprintf(what, sizeof(what), "VecAXPY with alpha = %g: entries that differ from PETSc's", alpha);
+    csph_test::near(what, (double)differ, 0, 0);
+  }
+  const PetscScalar abc[][3] = {{1.0, -0.3, 0.7}, {0.4, -0.3, 1.0}, {0.4, -0.3, 0.0}, {0.4, -0.3, 0.7}, {0.0, 0.0, 0.5}};
+  for (const auto &c : abc) { // VecAXPBYPCZ_Seq's cases: alpha = 1, gamma = 1, gamma = 0, general
+    PetscCall(Fill(plain, rng));
+    PetscCall(VecCopy(plain, ours));
+    PetscCall(VecAXPBYPCZ(plain, c[0], c[1], c[2], x[0], x[1]));
+    PetscCall(VecAXPBYPCZ(ours, c[0], c[1], c[2], x[0], x[1]));
+    PetscInt differ;
+    PetscCall(DifferingEntries(plain, ours, &differ));
+    std::snprintf(what, sizeof(what), "VecAXPBYPCZ with (%g, %g, %g): entries that differ from PETSc's", c[0], c[1], c[2]);
+    csph_test::near(what, (double)differ, 0, 0);
   }
   for (Vec &v : x) PetscCall(VecDestroy(&v));
   PetscCall(VecDestroy(&plain));
