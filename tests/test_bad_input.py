@@ -34,6 +34,7 @@ CASES = [
     ("misspelt option", ["-scene", "paper32", "-sph_cfll", "0.2"], "Unknown or unused option(s): -sph_cfll"),
     ("option of another integrator", ["-scene", "paper32", "-ts_type", "rk", "-ts_ssp_type", "rks3"], "unused option(s): -ts_ssp_type"),
     ("missing options file", ["-options_file", "/nonexistent/scene.opts"], "cannot read the options file /nonexistent/scene.opts"),
+    ("negative ARKODE tolerance", ["-scene", "toro1", "-ts_type", "arkode", "-ts_atol", "-1"], "ARKODE needs -ts_rtol >= 0 and -ts_atol >= 0"),
 ]
 
 with tempfile.TemporaryDirectory() as tmp:

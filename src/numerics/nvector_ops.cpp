@@ -59,8 +59,9 @@ PetscErrorCode ErrorWeights(Vec y, PetscReal rtol, PetscReal atol, Vec ewt, Pets
   }
   PetscCall(VecRestoreArrayRead(y, &yd));
   PetscCall(VecRestoreArrayWrite(ewt, &wd));
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &smallest, 1, MPIU_REAL, MPIU_MIN, PetscObjectComm((PetscObject)y)));
-  *positive = smallest > 0 ? PETSC_TRUE : PETSC_FALSE;
+  // with atol > 0 every finite weight is positive (rtol >= 0): ARKODE, too, checks only when atol = 0
+  if (atol <= 0) PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &smallest, 1, MPIU_REAL, MPIU_MIN, PetscObjectComm((PetscObject)y)));
+  *positive = atol > 0 || smallest > 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionReturn(0);
 }
 

@@ -266,6 +266,8 @@ PetscErrorCode ARKodeCreateMemory(TS ts) {
     Vec vatol, vrtol;
     PetscCall(TSGetTolerances(ts, &atol, &vatol, &rtol, &vrtol));
     PetscCheck(!vrtol, PetscObjectComm((PetscObject)ts), PETSC_ERR_SUP, "ARKODE takes a scalar relative tolerance only");
+    PetscCheck(rtol >= 0 && (vatol || atol >= 0), PetscObjectComm((PetscObject)ts), PETSC_ERR_ARG_OUTOFRANGE,
+               "ARKODE needs -ts_rtol >= 0 and -ts_atol >= 0 (got rtol = %g, atol = %g)", (double)rtol, (double)atol);
     if (vatol) {
       N_Vector nv_atol = N_VMake_Petsc(vatol, ark->sunctx); // ARKODE copies it
       PetscCall(ARKodeCheck(ERKStepSVtolerances(ark->mem, rtol, nv_atol), "ERKStepSVtolerances"));
