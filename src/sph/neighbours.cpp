@@ -1,4 +1,4 @@
-// Derived fields of the state (D, e, p, c) and the interacting pairs: nearest neighbours for the
+// Derived fields of the state (D, p, c) and the interacting pairs: nearest neighbours for the
 // consistent weights; every pair with r < D_i + D_j for kernel weights (method.md §e).
 // References: Xu, Tang & Zhang (2006) §3 (h_ij = (D_i + D_j)/2); docs/method.md.
 #include "physics/eos.hpp"
@@ -13,13 +13,12 @@ void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) { SPHComputeDerive
 // Written for the vectoriser: restrict pointers, the energy variable a template parameter.
 template <bool Total>
 static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict gamma, PetscReal *__restrict D,
-                    PetscReal *__restrict e, PetscReal *__restrict p, PetscReal *__restrict c, PetscInt lo, PetscInt hi) {
+                    PetscReal *__restrict p, PetscReal *__restrict c, PetscInt lo, PetscInt hi) {
   for (PetscInt i = lo; i < hi; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
     const PetscReal rho = s[SRHO];
     const PetscReal e_i = Total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     D[i] = m[i] / rho;
-    e[i] = e_i;
     // a cold state may carry round-off-negative e: no tension in a gas (the state check
     // rejects a genuinely negative energy); p = 0 gives c = 0 (eos.hpp)
     const PetscReal p_i = std::max(0.0, eos_pressure(gamma[i], rho, e_i));
@@ -29,8 +28,8 @@ static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict
 }
 
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
-  if (sph->scheme.energy == ENERGY_TOTAL) Derived<true>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->e.data(), sph->p.data(), sph->c.data(), lo, hi);
-  else Derived<false>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->e.data(), sph->p.data(), sph->c.data(), lo, hi);
+  if (sph->scheme.energy == ENERGY_TOTAL) Derived<true>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->p.data(), sph->c.data(), lo, hi);
+  else Derived<false>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->p.data(), sph->c.data(), lo, hi);
 }
 
 void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet) {

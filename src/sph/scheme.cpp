@@ -70,7 +70,7 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
                              (PetscEnum *)&s->limiter, nullptr));
   PetscCall(PetscOptionsReal("-sph_reconstruct_flatten", "muscl: first order in a compression whose pressure ratio over a particle's "
                              "neighbourhood exceeds this (strong shocks); 0 = never", "", s->reconstruct_flatten, &s->reconstruct_flatten, nullptr));
-  PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/(c_i + max_j |v_i - v_j|)", "", s->cfl, &s->cfl, nullptr));
+  PetscCall(PetscOptionsReal("-sph_cfl", "CFL number C: dt <= C min_i D_i/s_i, s_i = max(c_i + max_j |v_i - v_j|, shock speed into i)", "", s->cfl, &s->cfl, nullptr));
   PetscBool skip = (PetscBool)(s->skip_quiescent && s->skip_cfl);
   PetscCall(PetscOptionsBool("-sph_skip", "on|off: skip the work a state does not need (every -sph_skip_* below; the answer is the same to "
                              "round-off, docs/performance.md)", "", skip, &skip, nullptr));

@@ -53,7 +53,8 @@ struct SPHContext {
   bool window_was_in_state = false, window_said = false; // for -info
 
   // derived per evaluation (work space, sized once)
-  std::vector<PetscReal> D, p, c, e;
+  std::vector<PetscReal> D, p, c;
+  std::vector<PetscReal> dp_rise; // the CFL bound's work space: largest pressure rise p_j - p_i over i's contacts
   std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
   std::vector<PetscReal> vstar_left, vstar_right; // kernel weights: nearest contact velocities (contact motion)
   std::vector<PetscReal> p_contact, v_contact;    // consistent weights: contact k between particles k-1 and k (n + 1)
@@ -92,7 +93,7 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
 // Halo exchange (sph/halo.cpp): the window's state of U (read-only; one rank: U's own array).
 // SPHEnsureHaloReach (kernel weights on P ranks; a no-op otherwise) checks that the halo covers
 // every pair of the own particles and widens it, exchanging again, when it does not; *derived says
-// whether it left D, p, c, e of the whole window computed (so the caller need not compute them again).
+// whether it left D, p, c of the whole window computed (so the caller need not compute them again).
 PetscErrorCode SPHGetWindow(SPHContext *sph, Vec U, const PetscScalar **u);
 PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u, bool *derived);
 // The halo particles' states alone (P > 1): the left halo's, then the right halo's.
@@ -106,7 +107,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);
 // p* of the wall partners of state U (index 0 left, 1 right; 0 where the end is not a wall).
 PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]);
 
-// Derived fields of one state: D = m/rho, e, p = (gamma-1) rho e, c (eos.hpp).
+// Derived fields of one state: D = m/rho, p = (gamma-1) rho e, c (eos.hpp).
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u);
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi); // particles [lo, hi) only
 // Interacting pairs of the state (needs D): nearest neighbours with consistent weights, every
@@ -116,7 +117,8 @@ void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, Petsc
 void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet = nullptr);
 
 // Largest stable forward-Euler step times C (CsphStableDtFn): dt <= C min_i D_i / s_i,
-// s_i = c_i + max over i's contacts of |v_i - v_j| (docs/method.md §time step).
+// s_i = max(c_i + max_j |v_i - v_j|, sqrt(c_i^2 + (gamma_i + 1)/2 max_j (p_j - p_i)_+ / rho_i)), j over i's contacts
+// (docs/method.md, "Time step").
 PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx);
 // Physical-state check (CsphStateCheckFn); SPHDiagnose says what is wrong and where.
 PetscErrorCode SPHCheckState(TS ts, PetscReal t, Vec U, PetscBool *ok, void *ctx);

@@ -1,6 +1,6 @@
 // Time-step bound, physical-state check and conserved totals of the contact-SPH state:
-// dt <= C min_i D_i / (c_i + max_j |v_i - v_j|) (docs/method.md, "Time step"), rho > 0, e >= 0, order.
-// References: Toro (2009) §6.3.2 (CFL condition); method.md §h step 5.
+// dt <= C min_i D_i / s_i, s_i = max(c_i + max_j |v_i - v_j|, shock speed into i) (docs/method.md, "Time step"), rho > 0, e >= 0, order.
+// References: Toro (2009) §6.3.2 (CFL condition), eq. (4.52) (shock speed); method.md §h step 5.
 #include "riemann/dukowicz.hpp"
 #include "sph/sph.hpp"
 #include <algorithm>
@@ -22,17 +22,23 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   SPHFindQuiescent(sph, u, sph->scheme.skip_cfl);
   const QuiescentWindows &q = sph->quiet;
   std::vector<PetscReal> &dv_max = sph->Rrho; // work space: largest |v_i - v_j| over i's contacts
+  std::vector<PetscReal> &dp_rise = sph->dp_rise; // largest p_j - p_i over i's contacts, >= 0
   for (const Window &w : q.halo) {
     if (!derived) SPHComputeDerived(sph, u, w.lo, w.hi);
     std::fill(dv_max.begin() + w.lo, dv_max.begin() + w.hi, 0.0);
+    std::fill(dp_rise.begin() + w.lo, dp_rise.begin() + w.hi, 0.0);
   }
+  const PetscReal *p = sph->p.data();
   auto contact = [&](PetscInt i, PetscInt j) {
-    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]);
+    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]), dp = p[j] - p[i];
     dv_max[i] = std::max(dv_max[i], dv);
     dv_max[j] = std::max(dv_max[j], dv);
+    dp_rise[i] = std::max(dp_rise[i], dp);
+    dp_rise[j] = std::max(dp_rise[j], -dp);
   };
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
-    PetscReal *dv = dv_max.data();
+    PetscReal *dv = dv_max.data(), *__restrict rise = dp_rise.data();
+    const PetscReal *__restrict p_r = p;
     for (const Window &w : q.pairs) { // contacts (i, i + 1), i in [lo, hi): particles lo .. hi
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
@@ -41,6 +47,12 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
         const PetscReal left = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU]), right = std::fabs(u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU]);
         const PetscReal m = left > right ? left : right;
         dv[i] = dv[i] > m ? dv[i] : m;
+      }
+#pragma omp simd
+      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // the pressures are contiguous: a loop of its own vectorises
+        const PetscReal rise_left = p_r[i - 1] - p_r[i], rise_right = p_r[i + 1] - p_r[i];
+        const PetscReal r = rise_left > rise_right ? rise_left : rise_right;
+        rise[i] = rise[i] > r ? rise[i] : r;
       }
     }
     if (sph->periodic() && n > 1) contact(n - 1, 0);
@@ -61,23 +73,32 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     } else if (bc == BC_WALL) dv = 2 * std::fabs(v_b);
     dv_max[b] = std::max(dv_max[b], dv);
   }
-  PetscReal dt = PETSC_MAX_REAL;
+  PetscReal dt = PETSC_MAX_REAL, dt2_shock = PETSC_MAX_REAL; // min D_i/(c_i + dv_i); min (D_i/S_i)^2 where p rises
   // this rank's own particles only: the halo's bounds are its neighbours'
   auto bound = [&](PetscInt lo, PetscInt hi) {
     const PetscReal *__restrict c = sph->c.data(), *__restrict D = sph->D.data(), *__restrict dv = dv_max.data();
-    PetscReal dt_w = dt;
-#pragma omp simd reduction(min : dt_w)
+    const PetscReal *__restrict rise = dp_rise.data(), *__restrict gamma = sph->gamma.data(), *__restrict m = sph->m.data();
+    PetscReal dt_w = dt, dt2_w = dt2_shock;
+#pragma omp simd reduction(min : dt_w, dt2_w)
     for (PetscInt i = std::max(lo, sph->own_begin); i < std::min(hi, sph->own_end); ++i) {
       const PetscReal speed = c[i] + dv[i], dt_i = speed > 0 ? D[i] / speed : PETSC_MAX_REAL;
       dt_w = dt_i < dt_w ? dt_i : dt_w;
+      // a neighbour at higher pressure drives a shock into i at S_i <= sqrt(c_i^2 + (gamma_i + 1)/2 (p_j - p_i)/rho_i)
+      // (method.md "Time step"), which c_i + |dv| misses where the velocities have not yet responded;
+      // (D/S)^2 = D^2 m / (c^2 m + (gamma + 1)/2 rise D) (1/rho = D/m): no square root per particle
+      const PetscReal shock2_m = c[i] * c[i] * m[i] + 0.5 * (gamma[i] + 1) * rise[i] * D[i];
+      const PetscReal dt2_i = rise[i] > 0 ? D[i] * D[i] * m[i] / shock2_m : PETSC_MAX_REAL;
+      dt2_w = dt2_i < dt2_w ? dt2_i : dt2_w;
     }
     dt = dt_w;
+    dt2_shock = dt2_w;
   };
   auto stretch = [&](PetscInt lo, PetscInt hi) { // a quiescent stretch: one own particle stands for it
     lo = std::max(lo, sph->own_begin);
     if (lo >= std::min(hi, sph->own_end)) return;
     SPHComputeDerived(sph, u, lo, lo + 1); // halos do not reach it, so dv_max is cleared here
     dv_max[lo] = 0;
+    dp_rise[lo] = 0;
     bound(lo, lo + 1);
   };
   PetscInt from = 0;
@@ -88,6 +109,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   }
   stretch(from, n);
   PetscCall(SPHRestoreWindow(sph, U, &u));
+  if (dt2_shock < PETSC_MAX_REAL) dt = std::min(dt, std::sqrt(dt2_shock)); // where no pressure rises, exactly the c + |dv| bound
   if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, &dt, 1, MPIU_REAL, MPIU_MIN, sph->comm));
   *dt_max = dt < PETSC_MAX_REAL ? sph->scheme.cfl * dt : PETSC_MAX_REAL;
   PetscCall(PetscLogEventEnd(sph->ev_stable_dt, 0, 0, 0, 0));

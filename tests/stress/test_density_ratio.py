@@ -3,7 +3,8 @@
 1000-fold at the contact. (a) a contact at rest in pressure equilibrium and (b) the same contact
 moving at u = 0.5, both periodic: the state must stay exactly uniform in u and p (round-off), the
 contact must move with u; (c) shock tubes across the jump in both directions (high pressure on the
-dense and on the light side), free ends: round-off conservation, L1 within the measured value +10%."""
+dense and on the light side), free ends: round-off conservation, L1 within the measured value +10%, no
+rejected step with any integrator (the CFL bound sees the pressure jump)."""
 import numpy as np
 import stresslib as S
 from stresslib import T
@@ -25,21 +26,36 @@ for label, u0 in (("contact 1000:1 at rest", 0.0), ("contact 1000:1 moving u=0.5
             T.below("%s: the contact stays put" % label, abs(x_light - 1.125), 1e-12)
 
 # shock tubes across the jump, t = 0.01
-cases = (("tube dense high-p | light", [(0, 0.5, 400, 1000.0, 0.0, 1000.0, G), (0.5, 13.0, 10, 1.0, 0.0, 1.0, G)], {"l1_rho": 4.06, "l1_u": 0.0138}),
-         ("tube light high-p | dense", [(-12.0, 0.5, 10, 1.0, 0.0, 1000.0, G), (0.5, 1.0, 400, 1000.0, 0.0, 1.0, G)], {"l1_rho": 29.8, "l1_u": 0.0262}))
+cases = (("tube dense high-p | light", [(0, 0.5, 400, 1000.0, 0.0, 1000.0, G), (0.5, 13.0, 10, 1.0, 0.0, 1.0, G)], {"l1_rho": 2.06, "l1_u": 0.0074}),
+         ("tube light high-p | dense", [(-12.0, 0.5, 10, 1.0, 0.0, 1000.0, G), (0.5, 1.0, 400, 1000.0, 0.0, 1.0, G)], {"l1_rho": 26.6, "l1_u": 0.0261}))
+first = {}
 for label, regions, bounds in cases:
-    s, c = S.finished(label, S.scene("tube1000", regions, t=0.01), l1=bounds)
+    result = S.run(S.scene("tube1000", regions, t=0.01))
+    s, c = S.finished(label, None, l1=bounds, result=result)
+    first[label] = (result[1], c)
     if c:
         rho_star = max(c["rho_exact"])
         print("  %s: L1(rho)/max rho_exact = %.4f, rejected steps %d" % (label, s["l1_rho"] / rho_star, s["rejected"]))
+        T.check("%s: no rejected step" % label, s["rejected"] == 0, "(%d)" % s["rejected"])
 
-# The light high-p | dense tube's first step is too large: the CFL bound uses c_i + |v_i - v_j|, which
-# at t = 0 ignores the pressure jump (the dense side's c is 0.037, its shock runs at ~0.7). TSRK rejects
-# and retries (1 rejected step above); integrators that cannot reject (euler, ssp in PETSc 3.18) must
-# then stop cleanly with a diagnosis -- or, once csph retries those steps itself, finish with every check.
-light_dense = cases[1][1]
-for ts in (["-ts_type", "euler"], ["-ts_type", "ssp"]):
+# The light high-p | dense tube: at t = 0 nothing moves, so c_i + |v_i - v_j| sees only the dense side's
+# c = 0.037, while the pressure jump drives a shock into it at S = 1.08 relative to it. The bound's shock
+# term (method.md "Time step") must see it: the first step within C D / S, S by Rankine-Hugoniot from the
+# exact p* (before the term, dt0 was 14 times that: TSRK rejected it, forward Euler stopped with crossed
+# particles even after halving its step, TSSSP retried twice).
+label = cases[1][0]
+text, c = first[label]
+if c:
+    dt0 = float(text.split(" dt0=")[1].split()[0])
+    p_star = max(c["p_exact"][10:])  # the shocked dense state
+    rho_d, p_d = 1000.0, 1.0
+    S_shock = ((G * p_d + 0.5 * (G + 1) * (p_star - p_d)) / rho_d) ** 0.5  # Toro (4.52) relative to the dense gas
+    bound = 0.3 * (0.5 / 400) / S_shock
+    print("  %s: dt0 = %.4g, C D / S = %.4g (p* = %.2f, S = %.4f)" % (label, dt0, bound, p_star, S_shock))
+    T.below("%s: first step within the shock's CFL bound" % label, dt0, bound)
+    T.check("%s: and not far below it (the bound sees p_j, not p*)" % label, dt0 > 0.9 * bound, "(dt0 / bound = %.3f)" % (dt0 / bound))
+for ts, l1 in ((["-ts_type", "euler"], 16.8), (["-ts_type", "ssp"], 25.9), (["-ts_type", "arkode"], 26.6)):
     label = "tube light high-p | dense, %s" % " ".join(ts)
-    how = S.run_or_stop(label, S.scene("tube1000", light_dense, t=0.01) + ts, l1={"l1_rho": 60.0})
-    print("  %s: %s" % (label, how))
+    s, _ = S.finished(label, S.scene("tube1000", cases[1][1], t=0.01) + ts, l1={"l1_rho": l1})
+    T.check("%s: no rejected or retried step" % label, s.get("rejected") == 0, "(%s)" % s.get("rejected"))
 T.finish()

@@ -30,7 +30,7 @@ static PetscErrorCode Setup(bool muscl, SPHContext *sph, Vec *U) {
   sph->n_global = sph->own_hi = sph->own_end = n;
   sph->m.assign(n, 1.0 / n);
   sph->gamma.assign(n, 1.4);
-  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->Rrho}) v->assign(n, 0.0);
+  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->dp_rise, &sph->Rrho}) v->assign(n, 0.0);
   sph->p_contact.assign(n + 1, 0.0);
   sph->v_contact.assign(n + 1, 0.0);
   PetscCall(VecCreateSeq(PETSC_COMM_SELF, NFIELDS * n, U));

@@ -57,7 +57,7 @@ static PetscErrorCode Setup(const Case &c, SPHContext *sph, Vec *U) {
       sph->m[i] = 2.0 / n;
       if (i >= 170) sph->gamma[i] = 1.6;
     }
-  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->e, &sph->B, &sph->S, &sph->Rrho, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left,
+  for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->B, &sph->S, &sph->Rrho, &sph->dp_rise, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left,
                                     &sph->vstar_right})
     v->assign(n, 0.0);
   sph->p_contact.assign(n + 1, 0.0);
