@@ -8,6 +8,17 @@
 
 namespace csph {
 
+// The pressure rise p* - p_i that neighbour j can drive into particle i (method.md "Time step", eq. T2):
+// at most p_j - p_i, and at most what j's fastest piston can do: j expanding to vacuum moves at most
+// 2 c_j/(gamma_j - 1) relative to itself (Toro 2009 eq. 4.56), so u_p <= dv + 2 c_j/(gamma_j - 1), and a
+// piston u_p drives p* - p_i = rho_i S u_p with S <= (gamma_i + 1)/2 u_p + c_i (Rankine-Hugoniot). The cap
+// matters where a light gas meets a dense high-pressure one: p* << p_j there.
+static inline PetscReal PressureRise(PetscReal p_i, PetscReal rho_i, PetscReal c_i, PetscReal gamma_i, PetscReal p_j, PetscReal c_j, PetscReal gamma_j, PetscReal dv) {
+  const PetscReal u_piston = dv + 2 * c_j / (gamma_j - 1);
+  const PetscReal cap = rho_i * u_piston * (0.5 * (gamma_i + 1) * u_piston + c_i), rise = p_j - p_i;
+  return rise < cap ? rise : cap;
+}
+
 PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   SPHContext *sph = static_cast<SPHContext *>(ctx);
   const PetscScalar *u;
@@ -28,17 +39,18 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     std::fill(dv_max.begin() + w.lo, dv_max.begin() + w.hi, 0.0);
     std::fill(dp_rise.begin() + w.lo, dp_rise.begin() + w.hi, 0.0);
   }
-  const PetscReal *p = sph->p.data();
+  const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   auto contact = [&](PetscInt i, PetscInt j) {
-    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]), dp = p[j] - p[i];
+    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]);
     dv_max[i] = std::max(dv_max[i], dv);
     dv_max[j] = std::max(dv_max[j], dv);
-    dp_rise[i] = std::max(dp_rise[i], dp);
-    dp_rise[j] = std::max(dp_rise[j], -dp);
+    const PetscReal rho_i = u[NFIELDS * i + SRHO], rho_j = u[NFIELDS * j + SRHO];
+    dp_rise[i] = std::max(dp_rise[i], PressureRise(p[i], rho_i, c[i], gamma[i], p[j], c[j], gamma[j], dv));
+    dp_rise[j] = std::max(dp_rise[j], PressureRise(p[j], rho_j, c[j], gamma[j], p[i], c[i], gamma[i], dv));
   };
   if (sph->scheme.weights == WEIGHTS_CONSISTENT) { // nearest neighbours, as in the RHS
     PetscReal *dv = dv_max.data(), *__restrict rise = dp_rise.data();
-    const PetscReal *__restrict p_r = p;
+    const PetscReal *__restrict p_r = p, *__restrict c_r = c, *__restrict g_r = gamma, *__restrict D = sph->D.data(), *__restrict m = sph->m.data();
     for (const Window &w : q.pairs) { // contacts (i, i + 1), i in [lo, hi): particles lo .. hi
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
@@ -49,8 +61,11 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
         dv[i] = dv[i] > m ? dv[i] : m;
       }
 #pragma omp simd
-      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // the pressures are contiguous: a loop of its own vectorises
-        const PetscReal rise_left = p_r[i - 1] - p_r[i], rise_right = p_r[i + 1] - p_r[i];
+      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // contiguous fields: a loop of its own vectorises
+        // dv[i] (both contacts' largest) stands for each contact's |dv|: a larger piston, still a bound
+        const PetscReal rho_i = m[i] / D[i];
+        const PetscReal rise_left = PressureRise(p_r[i], rho_i, c_r[i], g_r[i], p_r[i - 1], c_r[i - 1], g_r[i - 1], dv[i]);
+        const PetscReal rise_right = PressureRise(p_r[i], rho_i, c_r[i], g_r[i], p_r[i + 1], c_r[i + 1], g_r[i + 1], dv[i]);
         const PetscReal r = rise_left > rise_right ? rise_left : rise_right;
         rise[i] = rise[i] > r ? rise[i] : r;
       }
@@ -77,7 +92,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   // this rank's own particles only: the halo's bounds are its neighbours'
   auto bound = [&](PetscInt lo, PetscInt hi) {
     const PetscReal *__restrict c = sph->c.data(), *__restrict D = sph->D.data(), *__restrict dv = dv_max.data();
-    const PetscReal *__restrict rise = dp_rise.data(), *__restrict gamma = sph->gamma.data(), *__restrict m = sph->m.data();
+    const PetscReal *__restrict rise = dp_rise.data(), *__restrict g = sph->gamma.data(), *__restrict m = sph->m.data();
     PetscReal dt_w = dt, dt2_w = dt2_shock;
 #pragma omp simd reduction(min : dt_w, dt2_w)
     for (PetscInt i = std::max(lo, sph->own_begin); i < std::min(hi, sph->own_end); ++i) {
@@ -86,7 +101,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
       // a neighbour at higher pressure drives a shock into i at S_i <= sqrt(c_i^2 + (gamma_i + 1)/2 (p_j - p_i)/rho_i)
       // (method.md "Time step"), which c_i + |dv| misses where the velocities have not yet responded;
       // (D/S)^2 = D^2 m / (c^2 m + (gamma + 1)/2 rise D) (1/rho = D/m): no square root per particle
-      const PetscReal shock2_m = c[i] * c[i] * m[i] + 0.5 * (gamma[i] + 1) * rise[i] * D[i];
+      const PetscReal shock2_m = c[i] * c[i] * m[i] + 0.5 * (g[i] + 1) * rise[i] * D[i];
       const PetscReal dt2_i = rise[i] > 0 ? D[i] * D[i] * m[i] / shock2_m : PETSC_MAX_REAL;
       dt2_w = dt2_i < dt2_w ? dt2_i : dt2_w;
     }

@@ -5,6 +5,7 @@ moving at u = 0.5, both periodic: the state must stay exactly uniform in u and p
 contact must move with u; (c) shock tubes across the jump in both directions (high pressure on the
 dense and on the light side), free ends: round-off conservation, L1 within the measured value +10%, no
 rejected step with any integrator (the CFL bound sees the pressure jump)."""
+import math
 import numpy as np
 import stresslib as S
 from stresslib import T
@@ -54,6 +55,35 @@ if c:
     print("  %s: dt0 = %.4g, C D / S = %.4g (p* = %.2f, S = %.4f)" % (label, dt0, bound, p_star, S_shock))
     T.below("%s: first step within the shock's CFL bound" % label, dt0, bound)
     T.check("%s: and not far below it (the bound sees p_j, not p*)" % label, dt0 > 0.9 * bound, "(dt0 / bound = %.3f)" % (dt0 / bound))
+
+def exact_p_star(rho_l, p_l, rho_r, p_r, gamma=G):
+    """p* of the Riemann problem of two ideal gases at rest (Toro 2009 §4.2-4.3), by bisection in log p."""
+    def f(p, rho, pk):
+        if p > pk:
+            return (p - pk) * math.sqrt(2 / ((gamma + 1) * rho) / (p + (gamma - 1) / (gamma + 1) * pk))
+        return 2 * math.sqrt(gamma * pk / rho) / (gamma - 1) * ((p / pk) ** ((gamma - 1) / (2 * gamma)) - 1)
+    lo, hi = 1e-12 * max(p_l, p_r), max(p_l, p_r)
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        lo, hi = (lo, mid) if f(mid, rho_l, p_l) + f(mid, rho_r, p_r) > 0 else (mid, hi)
+    return lo
+
+
+# The dense gas expands into a light one: p* = 0.0275 << p_j = 1000, since the dense gas can push at most
+# at its escape speed 2c/(gamma - 1) = 5.9. The shock term's piston cap must see that: without it the
+# light side's bound would use p_j (S = 1095 instead of 5.76, a first step 190 times too small).
+label = "tube dense high-p | light, equal particle sizes"
+result = S.run(S.scene("tube_sizes", [(0, 0.5, 100, 1000.0, 0.0, 1000.0, G), (0.5, 1.0, 100, 0.001, 0.0, 0.001, G)], t=0.02))
+s, c = S.finished(label, None, l1={"l1_rho": 3.95}, result=result)
+if c:
+    dt0 = float(result[1].split(" dt0=")[1].split()[0])
+    p_star = exact_p_star(1000.0, 1000.0, 0.001, 0.001)
+    S_shock = ((G * 0.001 + 0.5 * (G + 1) * (p_star - 0.001)) / 0.001) ** 0.5
+    bound = 0.3 * 0.005 / S_shock
+    print("  %s: dt0 = %.4g, C D / S = %.4g (p* = %.4g, S = %.4f)" % (label, dt0, bound, p_star, S_shock))
+    T.below("%s: first step within the shock's CFL bound" % label, dt0, bound)
+    T.check("%s: and within 2x of it (the piston cap)" % label, dt0 > 0.5 * bound, "(dt0 / bound = %.3f)" % (dt0 / bound))
+
 for ts, l1 in ((["-ts_type", "euler"], 16.8), (["-ts_type", "ssp"], 25.9), (["-ts_type", "arkode"], 26.6)):
     label = "tube light high-p | dense, %s" % " ".join(ts)
     s, _ = S.finished(label, S.scene("tube1000", cases[1][1], t=0.01) + ts, l1={"l1_rho": l1})
