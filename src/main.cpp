@@ -4,7 +4,8 @@ static const char help[] =
   "\n"
   "Physics: the Euler equations of ideal gases, p = (gamma-1) rho e, one gamma per particle. Every\n"
   "interacting particle pair gets a Riemann solution (p*, u*) at its contact point; no artificial\n"
-  "viscosity. Free surfaces (a vacuum contact partner), rigid walls, transmissive and periodic ends.\n"
+  "viscosity. Free surfaces (a vacuum contact partner), rigid walls, transmissive and periodic ends;\n"
+  "a contact whose states open a vacuum splits into two free surfaces (-sph_cavitation split).\n"
   "\n"
   "Scenes:  -scene NAME (= -options_file options/NAME.opts; -scene_list lists them), keys -scene_*\n"
   "         in docs/scenes.md; -scene_refine K multiplies the particle counts.\n"
@@ -530,9 +531,10 @@ static PetscErrorCode Run(RunCtx &run) {
   L1Errors l1;
   PetscCall(L1FromProfiles(comm, prof, run.scene, &ref, &l1));
   SolveCounts solves = sph.solves; // every rank's pair solves (the halo's pairs are solved on both sides)
-  PetscInt64 fallbacks = sph.reconstruct_fallbacks;
+  PetscInt64 fallbacks = sph.reconstruct_fallbacks, splits = sph.split_contacts;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &solves, 5, MPIU_INT64, MPI_SUM, comm));
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &fallbacks, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &splits, 1, MPIU_INT64, MPI_SUM, comm));
   if (!l1.valid) PetscCall(PetscPrintf(comm, "csph note: no L1 errors: %s\n", l1.reason.c_str()));
   PetscCall(SPHTotals(&sph, U, &tot1));
   const PetscReal dmass = std::fabs(tot1.mass - tot0.mass) / tot0.mass;
@@ -558,7 +560,7 @@ static PetscErrorCode Run(RunCtx &run) {
   }
   if (run.h5) extra += " snapshots=" + std::to_string((long long)run.h5->count());
   extra = " solves_trrs=" + std::to_string((long long)solves.trrs) + " solves_newton=" + std::to_string((long long)solves.newton) +
-          " reconstruct_fallbacks=" + std::to_string((long long)fallbacks) + extra;
+          " reconstruct_fallbacks=" + std::to_string((long long)fallbacks) + " split_contacts=" + std::to_string((long long)splits) + extra;
   PetscCall(PetscPrintf(comm,
                         "csph summary: scene=%s n=%" PetscInt_FMT " steps=%" PetscInt_FMT " rejected=%" PetscInt_FMT " rhs_evals=%lld wall_s=%.4f l1_rho=%s l1_u=%s "
                         "l1_p=%s l1_e=%s dmass=%.3e dmomentum=%.3e denergy=%.3e t=%.10g solves_acoustic=%lld solves_dukowicz=%lld solves_exact=%lld%s\n",

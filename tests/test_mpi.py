@@ -68,6 +68,10 @@ VARIANTS = [
     ("paper31 arkode", ["-scene", "paper31", "-ts_type", "arkode", "-scene_refine", "0.5"]),
     # every rank builds only its own particles (and its halo's masses): the jitter is a function of the index
     ("toro1 jittered", ["-scene", "toro1", "-scene_jitter", "0.3,5", "-scene_refine", "0.5"]),
+    # split cavitation (the periodic wrap contact opens the vacuum, the centre one collides)
+    ("periodic streams apart across the wrap", ["-scene_name", "wrap", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,5,0.4,1.4",
+                                                "-scene_region1", "0.5,1,100,1,-5,0.4,1.4", "-scene_bc_left", "periodic",
+                                                "-scene_bc_right", "periodic", "-ts_max_time", "0.02"]),
 ]
 for label, args in VARIANTS:
     agree(label, args, ranks=(2,) if "arkode" in label or "contact" in label else (2, 3))

@@ -66,7 +66,7 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
 // reconstructed rho or p <= 0 -- p_contact is NaN, for the caller to solve one by one.
 // (Out of line with restrict parameters gcc vectorises the loop over the pairs; that measured ~10%
 // slower per RHS: the strided loads of the state cost more than the packed sqrt and division save.)
-template <bool Strength, bool Muscl>
+template <bool Strength, bool Muscl, bool Split>
 static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restrict u, PetscReal sw, PetscInt i, PetscInt j, PetscInt k) {
   const PetscReal *__restrict p = sph->p.data(), *__restrict gamma = sph->gamma.data();
   PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
@@ -86,6 +86,9 @@ static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restric
   const PetscReal u_star = (Z_L * u_L + Z_R * u_R + p_L - p_R) * inv;             // (1)
   bool weak = ok & (Z_L > 0) & (Z_R > 0);
   if (Strength) weak = weak & (std::fabs(p_star - p_L) < sw * gamma[i] * p_L) & (std::fabs(p_star - p_R) < sw * gamma[j] * p_R);
+  // a pair that opens a vacuum, u_R - u_L >= 2 c_L/(gamma_L - 1) + 2 c_R/(gamma_R - 1), has p* < 0 here
+  // (2/(gamma - 1) > 1/gamma): the scalar path tests it and splits it (with auto such pairs are strong anyway)
+  if (Split) weak = weak & (p_star >= 0);
   sph->p_contact[k] = weak ? (p_star < 0 ? 0.0 : p_star) : std::numeric_limits<PetscReal>::quiet_NaN(); // cavitation clip p* >= 0
   sph->v_contact[k] = u_star;
 }
@@ -95,13 +98,29 @@ static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restric
 // and k = i+1 (with i+1) on its right; contacts 0 and n are the boundary partners' (or the periodic
 // wrap contact). The pair solutions go to p_contact[k], v_contact[k]; no pair sums are accumulated.
 // Muscl: the pair states are the reconstructed contact states of reconstruct.hpp.
-template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
+// Split: -sph_cavitation split, a contact whose two states open a vacuum becomes two free surfaces, each
+// side's face at its escape velocity as at a free end (method.md §c), p* = 0.
+template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   PetscReal *p_contact = sph->p_contact.data(), *v_contact = sph->v_contact.data();
   const PetscReal sw = sph->scheme.riemann_switch;
   const PetscInt n = sph->n, newton = sph->scheme.riemann_newton;
+  const bool exact_escape = sph->scheme.escape == ESCAPE_EXACT;
   SolveCounts counts;
   PetscInt64 fallbacks = 0;
+  sph->split.clear();
+  auto split = [&](const PairState &L, const PairState &R, PetscInt k) {
+    const PetscReal du = R.u - L.u;
+    if (!(du > 0 && du >= 2 * L.c / (L.gamma - 1) + 2 * R.c / (R.gamma - 1))) return false; // Toro (2009) eq. (4.40)
+    const PairState mirror = {R.rho, -R.u, R.p, R.c, R.gamma}; // R's escape is along -x
+    const PetscReal face_left = exact_escape ? exact_escape_velocity(L) : dukowicz_escape_velocity(L);
+    const PetscReal face_right = -(exact_escape ? exact_escape_velocity(mirror) : dukowicz_escape_velocity(mirror));
+    p_contact[k] = 0;
+    v_contact[k] = 0.5 * (face_left + face_right); // read by nothing but kept finite: the rates take the faces
+    sph->split.push_back({k, face_left, face_right});
+    ++sph->split_contacts;
+    return true;
+  };
   auto contact = [&](PetscInt i, PetscInt j, PetscInt k) {
     PairState L, R;
     if (Muscl) {
@@ -110,6 +129,7 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
       L = {u[NFIELDS * i + SRHO], u[NFIELDS * i + SU], p[i], c[i], gamma[i]};
       R = {u[NFIELDS * j + SRHO], u[NFIELDS * j + SU], p[j], c[j], gamma[j]};
     }
+    if (Split && split(L, R, k)) return;
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     p_contact[k] = star.p_star;
     v_contact[k] = star.u_star;
@@ -125,12 +145,12 @@ template <RiemannType T, bool Muscl> static void ContactLoop(SPHContext *sph, co
       continue;
     }
     // the acoustic solutions of every pair in one branch-free pass; then the strong, cold or MUSCL-fallback ones
-    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, sw, i, i + 1, i + 1);
+    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl, Split>(sph, u, sw, i, i + 1, i + 1);
     for (PetscInt i = w.lo; i < w.hi; ++i) settle(i, i + 1, i + 1);
   }
   if (sph->periodic() && n > 1) { // the wrap contact, as the interior ones (so P ranks, where it is interior, agree bit for bit)
     if (acoustic_first) {
-      AcousticContact<T == RIEMANN_AUTO, Muscl>(sph, u, sw, n - 1, 0, n);
+      AcousticContact<T == RIEMANN_AUTO, Muscl, Split>(sph, u, sw, n - 1, 0, n);
       settle(n - 1, 0, n);
     } else contact(n - 1, 0, n);
     p_contact[0] = p_contact[n];
@@ -177,20 +197,40 @@ template <bool ContactMotion, bool Total> static void ContactRatesLoop(const SPH
   const PetscInt n = sph->n, own = sph->own_begin;
   const PetscReal *p = sph->p.data(), *D = sph->D.data(), *pc = sph->p_contact.data(), *vc = sph->v_contact.data();
   const bool cspm_ends = sph->scheme.cspm != CSPM_OFF && !sph->periodic(); // consistent + CSPM all is refused
-  auto end = [&](PetscInt i) {
+  auto end = [&](PetscInt i, PetscReal vL, PetscReal vR) {
     const bool left = i == 0, right = i == n - 1;
     const PetscReal aL = left ? sph->contact_present[0] : 1.0, aR = right ? sph->contact_present[1] : 1.0;
     const PetscReal rL = left ? D[i] : u[NFIELDS * i + SX] - u[NFIELDS * (i - 1) + SX];
     const PetscReal rR = right ? D[i] : u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX];
-    if (cspm_ends) ContactRates<true, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vc[i], rL, aR, pc[i + 1], vc[i + 1], rR, f + NFIELDS * (i - own));
-    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vc[i], rL, aR, pc[i + 1], vc[i + 1], rR, f + NFIELDS * (i - own));
+    if (cspm_ends) ContactRates<true, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
+    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
   };
-  if (lo == 0 && hi > 0) end(lo++);
+  const PetscInt lo0 = lo, hi0 = hi;
+  if (lo == 0 && hi > 0) end(lo, vc[lo], vc[lo + 1]), ++lo;
   const bool last = hi == n && hi > lo;
   if (last) --hi;
   for (PetscInt i = lo; i < hi; ++i)
     ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], 1.0, pc[i], vc[i], 0.0, 1.0, pc[i + 1], vc[i + 1], 0.0, f + NFIELDS * (i - own));
-  if (last) end(n - 1);
+  if (last) end(n - 1, vc[n - 1], vc[n]);
+  if (sph->split.empty()) return;
+  // split contacts (-sph_cavitation split): the particles beside them again, with their faces' velocities
+  const std::vector<SplitContact> &split = sph->split; // in increasing k
+  auto find = [&](PetscInt k) -> const SplitContact * {
+    auto it = std::lower_bound(split.begin(), split.end(), k, [](const SplitContact &s, PetscInt key) { return s.k < key; });
+    return it != split.end() && it->k == k ? &*it : nullptr;
+  };
+  const bool wrap = sph->periodic();
+  auto redo = [&](PetscInt i) {
+    if (i < lo0 || i >= hi0) return; // not among this call's particles
+    const SplitContact *left = find(i == 0 && wrap ? n : i), *right = find(i + 1);
+    const PetscReal vL = left ? left->face_right : vc[i], vR = right ? right->face_left : vc[i + 1];
+    if (i == 0 || i == n - 1) end(i, vL, vR);
+    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], 1.0, pc[i], vL, 0.0, 1.0, pc[i + 1], vR, 0.0, f + NFIELDS * (i - own));
+  };
+  for (const SplitContact &s : split) { // a particle between two split contacts is redone twice, to the same rates
+    redo(s.k - 1);
+    redo(s.k == n ? 0 : s.k);
+  }
 }
 
 static PairStar SolveWallPair(const SPHContext *sph, const PairState &L, const PairState &R, SolveCounts &n) {
@@ -311,14 +351,17 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   PetscCall(PetscLogEventBegin(sph->ev_pairs, 0, 0, 0, 0));
   const bool muscl = sph->scheme.reconstruct == RECONSTRUCT_MUSCL; // kernel weights with muscl are refused (scheme.cpp)
   if (muscl) SPHReconstruct(sph, u);
+  const bool split = sph->scheme.cavitation == CAVITATION_SPLIT; // consistent weights only (scheme.cpp)
   switch (sph->scheme.riemann) { // the solver is chosen here, once per evaluation, not per pair
-#define CSPH_PAIRS(T) (consistent ? (muscl ? ContactLoop<T, true>(sph, u) : ContactLoop<T, false>(sph, u)) : PairLoop<T>(sph, u))
+#define CSPH_CONTACTS(T, M) (split ? ContactLoop<T, M, true>(sph, u) : ContactLoop<T, M, false>(sph, u))
+#define CSPH_PAIRS(T) (consistent ? (muscl ? CSPH_CONTACTS(T, true) : CSPH_CONTACTS(T, false)) : PairLoop<T>(sph, u))
   case RIEMANN_ACOUSTIC: CSPH_PAIRS(RIEMANN_ACOUSTIC); break;
   case RIEMANN_DUKOWICZ: CSPH_PAIRS(RIEMANN_DUKOWICZ); break;
   case RIEMANN_EXACT: CSPH_PAIRS(RIEMANN_EXACT); break;
   case RIEMANN_TRRS: CSPH_PAIRS(RIEMANN_TRRS); break;
   case RIEMANN_AUTO: CSPH_PAIRS(RIEMANN_AUTO); break;
 #undef CSPH_PAIRS
+#undef CSPH_CONTACTS
   }
   BoundaryPartner(sph, u, 0);
   BoundaryPartner(sph, u, 1);

@@ -13,6 +13,7 @@ const char *const WeightsModes[] = {"kernel", "consistent", "WeightsMode", "WEIG
 const char *const EnergyModes[] = {"internal", "total", "EnergyMode", "ENERGY_", nullptr};
 const char *const FreeSurfaceModes[] = {"partner", "none", "FreeSurfaceMode", "FREE_SURFACE_", nullptr};
 const char *const EscapeModes[] = {"dukowicz", "exact", "EscapeMode", "ESCAPE_", nullptr};
+const char *const CavitationModes[] = {"split", "joined", "CavitationMode", "CAVITATION_", nullptr};
 const char *const RiemannTypes[] = {"acoustic", "dukowicz", "exact", "trrs", "auto", "RiemannType", "RIEMANN_", nullptr};
 const char *const ReconstructModes[] = {"none", "muscl", "ReconstructMode", "RECONSTRUCT_", nullptr};
 const char *const LimiterTypes[] = {"minmod", "vanleer", "mc", "LimiterType", "LIMITER_", nullptr};
@@ -38,7 +39,7 @@ static void ApplyPreset(SchemePreset preset, Scheme *s) {
 
 PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
   PetscEnum preset = (PetscEnum)s->preset;
-  PetscBool reconstruct_set = PETSC_FALSE;
+  PetscBool reconstruct_set = PETSC_FALSE, cavitation_set = PETSC_FALSE;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Contact SPH scheme (method.md, docs/method.md)", "");
   PetscCall(PetscOptionsEnum("-sph_scheme", "Preset: paper (CSPM all, particle motion, kernel weights, partner, internal e), "
@@ -56,6 +57,9 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
                              (PetscEnum)s->free_surface, (PetscEnum *)&s->free_surface, nullptr));
   PetscCall(PetscOptionsEnum("-sph_escape", "Escape velocity of the vacuum partner: Dukowicz curve or exact 2c/(gamma-1)", "", EscapeModes,
                              (PetscEnum)s->escape, (PetscEnum *)&s->escape, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_cavitation", "A contact whose two states open a vacuum: two free surfaces, each moving at its escape velocity "
+                             "(split, consistent weights) or one contact velocity (joined, the kernel-weight schemes)", "", CavitationModes,
+                             (PetscEnum)s->cavitation, (PetscEnum *)&s->cavitation, &cavitation_set));
   PetscCall(PetscOptionsEnum("-sph_riemann", "Pair Riemann solver: acoustic (eqs 1-2), dukowicz (eqs 13-14), exact (Toro), trrs (two-rarefaction), "
                              "auto (acoustic if weak, TRRS for two rarefactions, Dukowicz elsewhere)", "",
                              RiemannTypes, (PetscEnum)s->riemann, (PetscEnum *)&s->riemann, nullptr));
@@ -82,6 +86,10 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
   // kernel weights (e.g. -sph_weights kernel on the default preset) have no reconstruction: first
   // order unless muscl is asked for explicitly, which is refused below
   if (!reconstruct_set && s->weights != WEIGHTS_CONSISTENT) s->reconstruct = RECONSTRUCT_NONE;
+  if (!cavitation_set && s->weights != WEIGHTS_CONSISTENT) s->cavitation = CAVITATION_JOINED; // likewise
+  PetscCheck(!(s->cavitation == CAVITATION_SPLIT && s->weights != WEIGHTS_CONSISTENT), comm, PETSC_ERR_ARG_INCOMP,
+             "-sph_cavitation split needs -sph_weights consistent (a contact between nearest neighbours to split); the kernel-weight "
+             "schemes pair particles beyond their neighbours");
   PetscCheck(!(s->weights == WEIGHTS_CONSISTENT && s->cspm == CSPM_ALL), comm, PETSC_ERR_ARG_INCOMP,
              "-sph_weights consistent with -sph_cspm all is refused: dividing the consistent weights by the kernel moment B_i breaks "
              "their consistency again and gives wrong strong shocks (docs/method.md, method.md §k); use -sph_cspm off or boundary");
@@ -102,9 +110,9 @@ PetscErrorCode SchemeDescribe(const Scheme *s, char *buf, size_t len) {
   PetscFunctionBeginUser;
   if (s->reconstruct == RECONSTRUCT_MUSCL) std::snprintf(muscl, sizeof(muscl), " limiter=%s flatten=%g", LimiterTypes[s->limiter], (double)s->reconstruct_flatten);
   std::snprintf(skip, sizeof(skip), "skip_quiescent=%s skip_cfl=%s", s->skip_quiescent ? "on" : "off", s->skip_cfl ? "on" : "off");
-  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g %s",
+  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s cavitation=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g %s",
                 SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy],
-                FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], RiemannTypes[s->riemann], (double)s->riemann_switch,
+                FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], CavitationModes[s->cavitation], RiemannTypes[s->riemann], (double)s->riemann_switch,
                 s->riemann_newton, ReconstructModes[s->reconstruct], muscl, (double)s->cfl, skip);
   PetscFunctionReturn(0);
 }

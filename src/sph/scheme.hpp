@@ -12,6 +12,7 @@ typedef enum { WEIGHTS_KERNEL, WEIGHTS_CONSISTENT } WeightsMode;
 typedef enum { ENERGY_INTERNAL, ENERGY_TOTAL } EnergyMode;
 typedef enum { FREE_SURFACE_PARTNER, FREE_SURFACE_NONE } FreeSurfaceMode;
 typedef enum { ESCAPE_DUKOWICZ, ESCAPE_EXACT } EscapeMode;
+typedef enum { CAVITATION_SPLIT, CAVITATION_JOINED } CavitationMode;
 typedef enum { RIEMANN_ACOUSTIC, RIEMANN_DUKOWICZ, RIEMANN_EXACT, RIEMANN_TRRS, RIEMANN_AUTO } RiemannType;
 typedef enum { RECONSTRUCT_NONE, RECONSTRUCT_MUSCL } ReconstructMode;
 typedef enum { LIMITER_MINMOD, LIMITER_VANLEER, LIMITER_MC } LimiterType;
@@ -23,6 +24,7 @@ extern const char *const WeightsModes[];
 extern const char *const EnergyModes[];
 extern const char *const FreeSurfaceModes[];
 extern const char *const EscapeModes[];
+extern const char *const CavitationModes[];
 extern const char *const RiemannTypes[];
 extern const char *const ReconstructModes[];
 extern const char *const LimiterTypes[];
@@ -36,6 +38,7 @@ struct Scheme {
   EnergyMode energy = ENERGY_TOTAL;
   FreeSurfaceMode free_surface = FREE_SURFACE_PARTNER;
   EscapeMode escape = ESCAPE_DUKOWICZ;
+  CavitationMode cavitation = CAVITATION_SPLIT; // consistent weights: a contact that opens a vacuum becomes two free surfaces (method.md §c)
   RiemannType riemann = RIEMANN_AUTO;
   PetscReal riemann_switch = 0.1; // sigma below which 'auto' uses the acoustic solver (method.md §j)
   PetscInt riemann_newton = 0;    // Newton corrections of shock + rarefaction pairs (auto, dukowicz)

@@ -23,6 +23,14 @@ struct Pair {
   bool nearest;    // nearest-neighbour contact (j = i + 1, or the periodic wrap pair)
 };
 
+// A contact k (between window particles k-1 and k; k = n the periodic wrap) whose two sides are free
+// surfaces (-sph_cavitation split, method.md §c): p* = 0, particle k-1's right face moves at face_left,
+// particle k's left face at face_right.
+struct SplitContact {
+  PetscInt k;
+  PetscReal face_left, face_right;
+};
+
 
 // The kernels (pair loop, reconstruction, time-step bound, state check) work on a window of n
 // particles: on one rank every particle; on P ranks this rank's own particles plus `halo`
@@ -33,6 +41,7 @@ struct SPHContext {
   Scheme scheme;
   PetscInt n = 0;                    // particles in the window
   std::vector<PetscReal> m, gamma;   // of the window's particles (the own ones from own_begin)
+  PetscReal gamma_max = 0;           // the largest of gamma (BuildWindow sets both)
   BCType bc_left = BC_FREE, bc_right = BC_FREE; // the window's ends
   PetscReal x_left = 0, x_right = 0; // domain ends (walls, periodic length)
 
@@ -61,6 +70,7 @@ struct SPHContext {
   PetscReal contact_present[2] = {1, 1};          // consistent weights: the end contacts 0 and n exist
   std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
   std::vector<PetscReal> inv_m_contact;           // muscl: 2/(m_{k-1} + m_k) across contact k; built once per window (BuildWindow clears it)
+  std::vector<SplitContact> split;                // -sph_cavitation split: this evaluation's split contacts, in increasing k
   std::vector<Pair> pairs;
   QuiescentWindows quiet; // the particles each evaluation solves (sph/quiescent.hpp)
 
@@ -68,6 +78,7 @@ struct SPHContext {
   PetscInt64 rhs_evals = 0;
   SolveCounts solves;
   PetscInt64 reconstruct_fallbacks = 0; // muscl pairs that fell back to first order (rho or p <= 0)
+  PetscInt64 split_contacts = 0;        // contact solutions that were two free surfaces (-sph_cavitation split)
 
   PetscLogEvent ev_rhs = 0, ev_halo = 0, ev_stable_dt = 0, ev_check = 0, ev_neighbours = 0, ev_pairs = 0, ev_cspm = 0;
 

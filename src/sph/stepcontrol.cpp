@@ -19,6 +19,12 @@ static inline PetscReal PressureRise(PetscReal p_i, PetscReal rho_i, PetscReal c
   return rise < cap ? rise : cap;
 }
 
+// Whether contact (i, j), du = v_j - v_i, opens a vacuum (Toro 2009 eq. 4.40 times g_i g_j, g = gamma - 1):
+// with -sph_cavitation split its two sides are free surfaces (rhs.cpp), and no signal crosses it.
+static inline bool OpensVacuum(PetscReal du, PetscReal c_i, PetscReal g_i, PetscReal c_j, PetscReal g_j) {
+  return (du > 0) & (du * g_i * g_j >= 2 * (c_i * g_j + c_j * g_i));
+}
+
 PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   SPHContext *sph = static_cast<SPHContext *>(ctx);
   const PetscScalar *u;
@@ -40,10 +46,15 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     std::fill(dp_rise.begin() + w.lo, dp_rise.begin() + w.hi, 0.0);
   }
   const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
-  auto contact = [&](PetscInt i, PetscInt j) {
-    const PetscReal dv = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * j + SU]);
-    dv_max[i] = std::max(dv_max[i], dv);
-    dv_max[j] = std::max(dv_max[j], dv);
+  // -sph_cavitation split: a side of a contact that opens a vacuum sees its own vacuum front, 2 c/(gamma - 1)
+  // ahead of it (the larger of the two escape velocities, method.md §c), instead of |v_i - v_j|
+  const bool split = sph->scheme.cavitation == CAVITATION_SPLIT;
+  const PetscReal gm1_max = sph->gamma_max - 1; // the window's largest gamma - 1
+  auto contact = [&](PetscInt i, PetscInt j) { // j to the right of i where split (nearest neighbours)
+    const PetscReal du = u[NFIELDS * j + SU] - u[NFIELDS * i + SU], dv = std::fabs(du);
+    const bool vacuum = split && OpensVacuum(du, c[i], gamma[i] - 1, c[j], gamma[j] - 1);
+    dv_max[i] = std::max(dv_max[i], vacuum ? 2 * c[i] / (gamma[i] - 1) : dv);
+    dv_max[j] = std::max(dv_max[j], vacuum ? 2 * c[j] / (gamma[j] - 1) : dv);
     const PetscReal rho_i = u[NFIELDS * i + SRHO], rho_j = u[NFIELDS * j + SRHO];
     dp_rise[i] = std::max(dp_rise[i], PressureRise(p[i], rho_i, c[i], gamma[i], p[j], c[j], gamma[j], dv));
     dp_rise[j] = std::max(dp_rise[j], PressureRise(p[j], rho_j, c[j], gamma[j], p[i], c[i], gamma[i], dv));
@@ -56,7 +67,13 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
       contact(w.lo, w.lo + 1);
       if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
       for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free
-        const PetscReal left = std::fabs(u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU]), right = std::fabs(u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU]);
+        const PetscReal du_left = u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU], du_right = u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU];
+        PetscReal left = std::fabs(du_left), right = std::fabs(du_right);
+        if (split) { // a vacuum needs du >= 2 (c_i + c_j)/(gamma_max - 1): a test that almost never passes first
+          const PetscReal g = g_r[i] - 1;
+          if (du_left * gm1_max >= 2 * (c_r[i - 1] + c_r[i]) && OpensVacuum(du_left, c_r[i - 1], g_r[i - 1] - 1, c_r[i], g)) left = 2 * c_r[i] / g;
+          if (du_right * gm1_max >= 2 * (c_r[i] + c_r[i + 1]) && OpensVacuum(du_right, c_r[i], g, c_r[i + 1], g_r[i + 1] - 1)) right = 2 * c_r[i] / g;
+        }
         const PetscReal m = left > right ? left : right;
         dv[i] = dv[i] > m ? dv[i] : m;
       }

@@ -2,7 +2,8 @@
 """Stress: vacuum. Expansion of a gas slab into vacuum at both free ends, and vacuum generation by
 two streams moving apart (rho 1, p 0.4, gamma 1.4: 2c/(gamma-1) = 3.74, so u = +-5 and +-20 open a
 vacuum at the centre; u = +-2 is Toro 2, which does not). Default scheme, free ends (round-off
-conservation). The reference leaves particles in exact vacuum out of u; bounds are the measured L1
+conservation); the centre contact splits into two free surfaces where a vacuum opens (-sph_cavitation
+split), and does not with -sph_cavitation joined. The reference leaves particles in exact vacuum out of u; bounds are the measured L1
 plus about 10% (docs/stability.md)."""
 import numpy as np
 import stresslib as S
@@ -18,21 +19,47 @@ T.check("expansion past the fans' meeting: finishes, L1 'na' with a note", code 
 if cols:
     S.state_ok("expansion t=0.6", cols)
 
-for u, bounds in ((2.0, {"l1_rho": 0.0232, "l1_u": 0.048}), (5.0, {"l1_rho": 0.0232, "l1_u": 0.066}), (20.0, {"l1_rho": 0.0233, "l1_u": 0.044})):
+def apart(u, extra=()):
+    return S.scene("apart", [(0, 0.5, 100, 1.0, -u, 0.4, G), (0.5, 1, 100, 1.0, u, 0.4, G)], t=0.15, extra=extra)
+
+
+c0 = np.sqrt(G * 0.4)
+# the default, -sph_cavitation split: a contact whose states open a vacuum becomes two free surfaces
+for u, bounds in ((2.0, {"l1_rho": 0.0095, "l1_u": 0.0228}), (5.0, {"l1_rho": 0.0085, "l1_u": 0.0267}), (20.0, {"l1_rho": 0.0086, "l1_u": 0.0195})):
     label = "streams apart u = +-%g" % u
-    s, c = S.finished(label, S.scene("apart", [(0, 0.5, 100, 1.0, -u, 0.4, G), (0.5, 1, 100, 1.0, u, 0.4, G)], t=0.15), l1=bounds)
+    s, c = S.finished(label, apart(u), l1=bounds)
     if c:
         x, r = np.array(c["x"]), np.array(c["rho"])
-        gap = np.diff(x).max()
+        D = np.array(c["m"]) / r
         k = np.argmax(np.diff(x))
-        exact_gap = max(0.0, 2 * (u - 2 * np.sqrt(G * 0.4) / (G - 1)) * 0.15)  # width of the exact vacuum
-        print("  %s: largest particle gap %.4g at x = %.4g (exact vacuum width %.4g), centre rho %.4g (exact %.4g)" % (
-            label, gap, x[k], exact_gap, r[k], c["rho_exact"][k]))
+        exact_gap = max(0.0, 2 * (u - 2 * c0 / (G - 1)) * 0.15)  # width of the exact vacuum
+        faces = (x[k + 1] - 0.5 * D[k + 1]) - (x[k] + 0.5 * D[k])  # between the innermost particles' volumes
+        print("  %s: innermost centres %.4g, %.4g; gap between their faces %.4g (exact vacuum width %.4g); rho %.4g (exact at the centre %.4g); %d split contacts" % (
+            label, x[k], x[k + 1], faces, exact_gap, r[k], c["rho_exact"][k], s.get("split_contacts", -1)))
         T.check("%s: the gap opens at the centre" % label, abs(0.5 * (x[k] + x[k + 1]) - 0.5) < 1e-9)
-        # the default scheme has no gaps: the cavitating centre contact keeps u* = 0, so the two innermost
-        # particles inflate to fill the vacuum (their volumes end at x = 0.5) and their density -> 0
+        if exact_gap == 0:  # Toro 2: no vacuum, nothing split, the volumes touch
+            T.check("%s: no contact split" % label, s.get("split_contacts") == 0, "(%s)" % s.get("split_contacts"))
+            T.below("%s: the innermost volumes touch (relative to D)" % label, abs(faces) / D[k], 0.01)
+        else:
+            T.check("%s: the centre contact split" % label, s.get("split_contacts", 0) > 0, "(%s)" % s.get("split_contacts"))
+            # each side's face moves at its escape velocity: the particles stay out of the exact vacuum,
+            # and the vacuum between their faces is the exact one, somewhat wider (the Dukowicz escape
+            # velocity -sph_escape dukowicz is below the exact front's 2c/(gamma-1): 1.10-1.18 measured)
+            T.check("%s: the innermost centres lie outside the exact vacuum" % label,
+                    x[k] < 0.5 - 0.5 * exact_gap and x[k + 1] > 0.5 + 0.5 * exact_gap)
+            T.check("%s: the gap between the faces is the exact vacuum, up to 30%% wider" % label,
+                    exact_gap <= faces <= 1.3 * exact_gap, "(%.4g against %.4g)" % (faces, exact_gap))
+
+# -sph_cavitation joined (the behaviour before split, and the kernel-weight schemes'): no gaps, the
+# cavitating centre contact keeps u* = 0, so the two innermost particles inflate to fill the vacuum
+# (their volumes end at x = 0.5) and their density -> 0
+for u, bounds in ((5.0, {"l1_rho": 0.0103, "l1_u": 0.0417}), (20.0, {"l1_rho": 0.011, "l1_u": 0.0193})):
+    label = "streams apart u = +-%g, -sph_cavitation joined" % u
+    s, c = S.finished(label, apart(u, ["-sph_cavitation", "joined"]), l1=bounds)
+    if c:
+        x, r = np.array(c["x"]), np.array(c["rho"])
+        k = np.argmax(np.diff(x))
         D = c["m"][k] / r[k]
         T.below("%s: the innermost particle's volume ends at the centre (relative to D)" % label, abs(x[k] + 0.5 * D - 0.5) / D, 0.01)
-        if exact_gap > 0:
-            T.below("%s: the innermost particles' density (vacuum)" % label, r[k], 0.02)
+        T.below("%s: the innermost particles' density (vacuum)" % label, r[k], 0.02)
 T.finish()
