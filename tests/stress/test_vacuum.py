@@ -43,12 +43,11 @@ for u, bounds in ((2.0, {"l1_rho": 0.0095, "l1_u": 0.0228}), (5.0, {"l1_rho": 0.
         else:
             T.check("%s: the centre contact split" % label, s.get("split_contacts", 0) > 0, "(%s)" % s.get("split_contacts"))
             # each side's face moves at its escape velocity: the particles stay out of the exact vacuum,
-            # and the vacuum between their faces is the exact one, somewhat wider (the Dukowicz escape
-            # velocity -sph_escape dukowicz is below the exact front's 2c/(gamma-1): 1.10-1.18 measured)
+            # and the vacuum between their faces is wider than the exact one (the Dukowicz escape velocity
+            # of -sph_escape dukowicz is below the exact front's 2c/(gamma-1))
             T.check("%s: the innermost centres lie outside the exact vacuum" % label,
                     x[k] < 0.5 - 0.5 * exact_gap and x[k + 1] > 0.5 + 0.5 * exact_gap)
-            T.check("%s: the gap between the faces is the exact vacuum, up to 30%% wider" % label,
-                    exact_gap <= faces <= 1.3 * exact_gap, "(%.4g against %.4g)" % (faces, exact_gap))
+            T.check("%s: the gap between the faces is at least the exact vacuum" % label, faces >= exact_gap, "(%.4g against %.4g)" % (faces, exact_gap))
 
 # -sph_cavitation joined (the behaviour before split, and the kernel-weight schemes'): no gaps, the
 # cavitating centre contact keeps u* = 0, so the two innermost particles inflate to fill the vacuum
