@@ -1,5 +1,6 @@
 // Time-step bound, physical-state check and conserved totals of the contact-SPH state:
-// dt <= C min_i D_i / s_i, s_i = max(c_i + max_j |v_i - v_j|, shock speed into i) (docs/method.md, "Time step"), rho > 0, e >= 0, order.
+// dt <= C min_i D_i / s_i, s_i = max(c_i + max_j |v_i - v_j|, shock speed into i) (docs/method.md, "Time step"; across a
+// contact that opens a vacuum the distance to i's vacuum front instead of |v_i - v_j|), rho > 0, e >= 0, order.
 // References: Toro (2009) §6.3.2 (CFL condition), eq. (4.52) (shock speed); method.md §h step 5.
 #include "riemann/dukowicz.hpp"
 #include "sph/sph.hpp"
@@ -66,7 +67,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
       if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
-      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free
+      for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free but for the rare vacuum
         const PetscReal du_left = u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU], du_right = u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU];
         PetscReal left = std::fabs(du_left), right = std::fabs(du_right);
         if (split) { // a vacuum needs du >= 2 (c_i + c_j)/(gamma_max - 1): a test that almost never passes first
