@@ -15,6 +15,12 @@ static PetscErrorCode StepGuard(TS ts) {
   PetscReal bound, dt, t, coef;
   Vec U;
   PetscFunctionBeginUser;
+  PetscCall(TSGetType(ts, &ts_type));
+  PetscCall(TSGetAdapt(ts, &adapt));
+  PetscCall(TSAdaptGetType(adapt, &adapt_type));
+  // arkode bounds every step itself unless the step is fixed (-ts_adapt_type none, warned about below):
+  // ARKODE's stability function when adaptive, min(CFL bound, the table's step) otherwise (ts_arkode.cpp)
+  if (!std::strcmp(ts_type, "arkode") && std::strcmp(adapt_type, TSADAPTNONE)) PetscFunctionReturn(0);
   PetscCall(TSGetSolution(ts, &U));
   PetscCall(CsphTSGetStableDt(ts, U, &bound));
   PetscCall(CsphTSGetStepCoefficient(ts, &coef)); // TSSSP: C stays relative to forward Euler
@@ -22,9 +28,6 @@ static PetscErrorCode StepGuard(TS ts) {
   PetscCall(CsphTSSetStepStartBound(ts, bound));
   PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(TSGetTime(ts, &t));
-  PetscCall(TSGetType(ts, &ts_type));
-  PetscCall(TSGetAdapt(ts, &adapt));
-  PetscCall(TSAdaptGetType(adapt, &adapt_type));
   if (dt <= bound * (1 + 1e-10)) PetscFunctionReturn(0);
   if (!std::strcmp(adapt_type, TSADAPTNONE)) {
     // arkode's fixed-step mode takes min(dt, bound) itself (numerics/ts_arkode.hpp): say so
