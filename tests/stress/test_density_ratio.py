@@ -55,6 +55,13 @@ if c:
     print("  %s: dt0 = %.4g, C D / S = %.4g (p* = %.2f, S = %.4f)" % (label, dt0, bound, p_star, S_shock))
     T.below("%s: first step within the shock's CFL bound" % label, dt0, bound)
     T.check("%s: and not far below it (the bound sees p_j, not p*)" % label, dt0 > 0.9 * bound, "(dt0 / bound = %.3f)" % (dt0 / bound))
+    # the kernel-weight schemes see it through their kernel neighbours (before the shock term,
+    # -sph_scheme contact took this whole run in one step of 0.01)
+    for scheme in ("paper", "contact"):
+        code, text, s, _, _ = S.run(S.scene("tube1000", cases[1][1], t=0.01) + ["-sph_scheme", scheme])
+        dt0_k = float(text.split(" dt0=")[1].split()[0]) if " dt0=" in text else float("nan")
+        T.check("%s, -sph_scheme %s: finishes" % (label, scheme), code == 0, "(exit %s)" % code)
+        T.below("%s, -sph_scheme %s: first step within the shock's CFL bound" % (label, scheme), dt0_k, bound)
 
 def exact_p_star(rho_l, p_l, rho_r, p_r, gamma=G):
     """p* of the Riemann problem of two ideal gases at rest (Toro 2009 §4.2-4.3), by bisection in log p."""
