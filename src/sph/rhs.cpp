@@ -105,7 +105,6 @@ template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHCont
   PetscReal *p_contact = sph->p_contact.data(), *v_contact = sph->v_contact.data();
   const PetscReal sw = sph->scheme.riemann_switch;
   const PetscInt n = sph->n, newton = sph->scheme.riemann_newton;
-  const bool exact_escape = sph->scheme.escape == ESCAPE_EXACT;
   SolveCounts counts;
   PetscInt64 fallbacks = 0;
   sph->split.clear();
@@ -113,8 +112,7 @@ template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHCont
     const PetscReal du = R.u - L.u;
     if (!(du > 0 && du >= 2 * L.c / (L.gamma - 1) + 2 * R.c / (R.gamma - 1))) return false; // Toro (2009) eq. (4.40)
     const PairState mirror = {R.rho, -R.u, R.p, R.c, R.gamma}; // R's escape is along -x
-    const PetscReal face_left = exact_escape ? exact_escape_velocity(L) : dukowicz_escape_velocity(L);
-    const PetscReal face_right = -(exact_escape ? exact_escape_velocity(mirror) : dukowicz_escape_velocity(mirror));
+    const PetscReal face_left = EscapeVelocity(sph->scheme.escape, L), face_right = -EscapeVelocity(sph->scheme.escape, mirror);
     p_contact[k] = 0;
     v_contact[k] = 0.5 * (face_left + face_right); // read by nothing but kept finite: the rates take the faces
     sph->split.push_back({k, face_left, face_right});
@@ -267,7 +265,7 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   PetscReal p_star, v_star;
   if (bc == BC_FREE) {
     p_star = 0;
-    v_star = s * (sph->scheme.escape == ESCAPE_EXACT ? exact_escape_velocity(Sb) : dukowicz_escape_velocity(Sb));
+    v_star = s * EscapeVelocity(sph->scheme.escape, Sb);
   } else if (bc == BC_WALL) {
     PairState mirror = Sb;
     mirror.u = -Sb.u;

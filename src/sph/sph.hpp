@@ -31,6 +31,12 @@ struct SplitContact {
   PetscReal face_left, face_right;
 };
 
+// The escape velocity of state S into vacuum ahead of it along its pair axis, by -sph_escape
+// (method.md "Boundaries": free ends and split cavitation faces).
+inline PetscReal EscapeVelocity(EscapeMode mode, const PairState &S) {
+  return mode == ESCAPE_EXACT ? exact_escape_velocity(S) : dukowicz_escape_velocity(S);
+}
+
 
 // The kernels (pair loop, reconstruction, time-step bound, state check) work on a window of n
 // particles: on one rank every particle; on P ranks this rank's own particles plus `halo`

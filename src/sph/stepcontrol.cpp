@@ -102,7 +102,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     PetscReal dv = 0;
     if (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_PARTNER) {
       const PairState Sb = {u[NFIELDS * b + SRHO], 0.0, sph->p[b], sph->c[b], sph->gamma[b]};
-      dv = sph->scheme.escape == ESCAPE_EXACT ? exact_escape_velocity(Sb) : dukowicz_escape_velocity(Sb);
+      dv = EscapeVelocity(sph->scheme.escape, Sb);
     } else if (bc == BC_WALL) dv = 2 * std::fabs(v_b);
     dv_max[b] = std::max(dv_max[b], dv);
   }

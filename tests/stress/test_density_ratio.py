@@ -26,6 +26,19 @@ for label, u0 in (("contact 1000:1 at rest", 0.0), ("contact 1000:1 moving u=0.5
         if x_light is not None:
             T.below("%s: the contact stays put" % label, abs(x_light - 1.125), 1e-12)
 
+def exact_p_star(rho_l, p_l, rho_r, p_r, gamma=G):
+    """p* of the Riemann problem of two ideal gases at rest (Toro 2009 §4.2-4.3), by bisection in log p."""
+    def f(p, rho, pk):
+        if p > pk:
+            return (p - pk) * math.sqrt(2 / ((gamma + 1) * rho) / (p + (gamma - 1) / (gamma + 1) * pk))
+        return 2 * math.sqrt(gamma * pk / rho) / (gamma - 1) * ((p / pk) ** ((gamma - 1) / (2 * gamma)) - 1)
+    lo, hi = 1e-12 * max(p_l, p_r), max(p_l, p_r)
+    for _ in range(200):
+        mid = math.sqrt(lo * hi)
+        lo, hi = (lo, mid) if f(mid, rho_l, p_l) + f(mid, rho_r, p_r) > 0 else (mid, hi)
+    return lo
+
+
 # shock tubes across the jump, t = 0.01
 cases = (("tube dense high-p | light", [(0, 0.5, 400, 1000.0, 0.0, 1000.0, G), (0.5, 13.0, 10, 1.0, 0.0, 1.0, G)], {"l1_rho": 2.06, "l1_u": 0.0074}),
          ("tube light high-p | dense", [(-12.0, 0.5, 10, 1.0, 0.0, 1000.0, G), (0.5, 1.0, 400, 1000.0, 0.0, 1.0, G)], {"l1_rho": 26.6, "l1_u": 0.0261}))
@@ -48,7 +61,7 @@ label = cases[1][0]
 text, c = first[label]
 if c:
     dt0 = float(text.split(" dt0=")[1].split()[0])
-    p_star = max(c["p_exact"][10:])  # the shocked dense state
+    p_star = exact_p_star(1.0, 1000.0, 1000.0, 1.0)  # 966.93
     rho_d, p_d = 1000.0, 1.0
     S_shock = ((G * p_d + 0.5 * (G + 1) * (p_star - p_d)) / rho_d) ** 0.5  # Toro (4.52) relative to the dense gas
     bound = 0.3 * (0.5 / 400) / S_shock
@@ -62,19 +75,6 @@ if c:
         dt0_k = float(text.split(" dt0=")[1].split()[0]) if " dt0=" in text else float("nan")
         T.check("%s, -sph_scheme %s: finishes" % (label, scheme), code == 0, "(exit %s)" % code)
         T.below("%s, -sph_scheme %s: first step within the shock's CFL bound" % (label, scheme), dt0_k, bound)
-
-def exact_p_star(rho_l, p_l, rho_r, p_r, gamma=G):
-    """p* of the Riemann problem of two ideal gases at rest (Toro 2009 §4.2-4.3), by bisection in log p."""
-    def f(p, rho, pk):
-        if p > pk:
-            return (p - pk) * math.sqrt(2 / ((gamma + 1) * rho) / (p + (gamma - 1) / (gamma + 1) * pk))
-        return 2 * math.sqrt(gamma * pk / rho) / (gamma - 1) * ((p / pk) ** ((gamma - 1) / (2 * gamma)) - 1)
-    lo, hi = 1e-12 * max(p_l, p_r), max(p_l, p_r)
-    for _ in range(200):
-        mid = math.sqrt(lo * hi)
-        lo, hi = (lo, mid) if f(mid, rho_l, p_l) + f(mid, rho_r, p_r) > 0 else (mid, hi)
-    return lo
-
 
 # The dense gas expands into a light one: p* = 0.0275 << p_j = 1000, since the dense gas can push at most
 # at its escape speed 2c/(gamma - 1) = 5.9. The shock term's piston cap must see that: without it the
