@@ -19,7 +19,7 @@ Each run is classified:
   UNCLEAR       exit 1 without a 'csph error' line, or a failed run without a last-good CSV
 Writes bench/results/fuzz.csv (one row per run, with the command) and prints a summary; the exit
 code is the number of CRASH/HANG/SILENT_* runs.
-Usage: bench/fuzz.py [--count N] [--seed S] [--timeout T] [--csph PATH] [--out CSV]"""
+Usage: bench/fuzz.py [--count N] [--seed S] [--timeout T] [--csph PATH] [--out CSV] [--extra 'OPTIONS']"""
 import argparse
 import csv
 import math
@@ -203,6 +203,8 @@ def main():
     ap.add_argument("--invalid-fraction", type=float, default=0.35)
     ap.add_argument("--csph", default=os.environ.get("CSPH", os.path.join(ROOT, "build", "csph")))
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "fuzz.csv"))
+    ap.add_argument("--extra", default="", help="options appended to every run (after the random ones: they win), e.g. "
+                    "'-sph_evolve volume'; the random scenes are the seed's own")
     a = ap.parse_args()
     rng = random.Random(a.seed)
     rows, counts = [], {}
@@ -217,7 +219,7 @@ def main():
                 if what == "region longer (still valid)":
                     invalid = False
             csv_path = os.path.join(tmp, "run%d.csv" % i)
-            cmd = command(a.csph, keys, extra, csv_path)
+            cmd = command(a.csph, keys, extra + shlex.split(a.extra), csv_path)
             t0 = time.time()
             try:
                 proc = subprocess.run(cmd, capture_output=True, text=True, timeout=a.timeout)

@@ -25,8 +25,13 @@ from accuracy import profile_metrics  # noqa: E402
 from benchlib import write_csv  # noqa: E402
 
 SCENES = {"toro1": ["-ts_max_time", "0.2"], "paper32": [], "paper33-mbar": [], "noh": []}
+LARGE_STEPS = ["-sph_evolve", "volume", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-ts_ssp_nstages", "4"]
 CONFIGS = {"default": [], "first order, rk/2a": ["-sph_reconstruct", "none", "-ts_type", "rk", "-ts_rk_type", "2a"],
-           "default, -sph_cfl 0.6": ["-sph_cfl", "0.6"]}  # how far a user's step choice goes (rk 3bs is stable to C ~ 1.5, docs/stability.md)
+           "default, -sph_cfl 0.6": ["-sph_cfl", "0.6"],  # how far a user's step choice goes (rk 3bs is stable to C ~ 1.5, docs/stability.md)
+           # the particle volume evolved with SSP RK3 in 4 stages, steps of 1 and 1.5 forward-Euler bounds (docs/performance.md "Large steps")
+           "large steps (C 0.5)": LARGE_STEPS + ["-sph_cfl", "0.5"],
+           "large steps (C 0.75)": LARGE_STEPS + ["-sph_cfl", "0.75"]}
+VOLUME_WEIGHTED = ("default", "large steps (C 0.5)", "large steps (C 0.75)")  # configs whose volume-weighted L1 is also plotted
 # Athena++ figures of issue 7 (one core of this machine): (scene, cells, L1(rho), wall s)
 ATHENA = [("toro1", 800, 8.0e-4, 0.05), ("paper32", 1600, 3.5e-3, 0.05)]
 CSV_OUT = os.path.join(HERE, "results", "workprecision.csv")
@@ -52,7 +57,7 @@ def measure(max_refine, max_refine_toro1, scenes, configs, out, repeat):
                 row = {"scene": scene, "config": config, "refine": r, "n": int(s["n"]), "t": s["t"], "l1_rho": s["l1_rho"],
                        "l1v_rho": profile_metrics(cols)["l1v_rho"], "steps": int(s["steps"]), "rhs_evals": int(s["rhs_evals"]), "wall_s": s["wall_s"]}
                 rows.append(row)
-                print("%-13s %-20s r=%-3d n=%-7d L1rho=%.4e L1v=%.4e wall=%.4f s" % (scene, config, r, row["n"], row["l1_rho"], row["l1v_rho"], row["wall_s"]),
+                print("%-13s %-22s r=%-3d n=%-7d L1rho=%.4e L1v=%.4e wall=%.4f s" % (scene, config, r, row["n"], row["l1_rho"], row["l1v_rho"], row["wall_s"]),
                       flush=True)
                 r *= 2
     write_csv(out, rows)
@@ -76,7 +81,7 @@ def report(rows):
         for config in have:
             for key in ("l1_rho", "l1v_rho"):
                 t = time_to_reach(rows, scene, config, l1, key)
-                print("  %-8s L1=%.1e (Athena++ %d cells, %.2f s)  %-20s %-7s: %s" % (
+                print("  %-8s L1=%.1e (Athena++ %d cells, %.2f s)  %-22s %-7s: %s" % (
                     scene, l1, cells, wall, config, key, "%.3f s = %.1fx Athena++" % (t, t / wall) if t else "not reached"))
     print("\nFitted slope of log L1(rho) against log wall time (last three refinements):")
     for scene in SCENES:
@@ -84,7 +89,7 @@ def report(rows):
             pts = sorted((r["wall_s"], r["l1_rho"]) for r in rows if r["scene"] == scene and r["config"] == config)[-3:]
             if len(pts) >= 2:
                 slope = math.log(pts[-1][1] / pts[0][1]) / math.log(pts[-1][0] / pts[0][0])
-                print("  %-13s %-20s %.2f" % (scene, config, slope))
+                print("  %-13s %-22s %.2f" % (scene, config, slope))
 
 
 def plots(rows):
@@ -93,16 +98,16 @@ def plots(rows):
     import matplotlib.pyplot as plt
     for scene in SCENES:
         fig, ax = plt.subplots(figsize=(5.5, 4))
-        for config, style in zip(CONFIGS, ("o-", "s--", "^:")):
+        for config, style in zip(CONFIGS, ("o-", "s--", "^:", "d-.", "v-.")):
             pts = sorted((r["wall_s"], r["l1_rho"], r["n"]) for r in rows if r["scene"] == scene and r["config"] == config)
             if not pts:
                 continue
             line, = ax.loglog([p[0] for p in pts], [p[1] for p in pts], style, label="csph " + config)
             ax.annotate("n=%d" % pts[-1][2], (pts[-1][0], pts[-1][1]), fontsize=7)
-            if config == "default":  # the grid code's L1 is a volume integral: the like-for-like norm
+            if config in VOLUME_WEIGHTED:  # the grid code's L1 is a volume integral: the like-for-like norm
                 vw = sorted((r["wall_s"], r["l1v_rho"]) for r in rows if r["scene"] == scene and r["config"] == config)
-                ax.loglog([p[0] for p in vw], [p[1] for p in vw], "o-", color=line.get_color(), mfc="none", alpha=0.6, lw=0.8,
-                          label="csph default, volume-weighted")
+                ax.loglog([p[0] for p in vw], [p[1] for p in vw], style[0] + "-", color=line.get_color(), mfc="none", alpha=0.6, lw=0.8,
+                          label="csph %s, volume-weighted" % config)
         for s, cells, l1, wall in ATHENA:
             if s == scene:
                 ax.loglog([wall], [l1], "k*", markersize=12, label="Athena++ PLM+HLLC, %d cells" % cells)

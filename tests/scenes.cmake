@@ -26,7 +26,7 @@ csph_scene_test(noh           --expect l1_rho<0.0255 ${CONSERVED})
 csph_scene_test(acoustic      --expect l1_rho<2.64e-7 ${CONSERVED})
 
 # Claims of docs/method.md, each a Python test script printing its numbers.
-foreach(script plateau free_surface convergence conservation bad_input integrators output accuracy skip mpi)
+foreach(script plateau free_surface convergence conservation evolve bad_input integrators output accuracy skip mpi)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
     add_test(NAME claim.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
     set_tests_properties(claim.${script} PROPERTIES ENVIRONMENT "CSPH=$<TARGET_FILE:csph>")

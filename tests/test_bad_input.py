@@ -26,6 +26,7 @@ CASES = [
     ("unknown boundary", ["-scene", "toro1", "-scene_bc_left", "sticky"], "Unknown option sticky"),
     ("final time <= 0", ["-scene", "paper32", "-ts_max_time", "0"], "final time -ts_max_time must be positive"),
     ("unknown Riemann solver", ["-scene", "paper32", "-sph_riemann", "hllc"], "Unknown option hllc for -sph_riemann"),
+    ("unknown evolved variable", ["-scene", "paper32", "-sph_evolve", "mass"], "Unknown option mass for -sph_evolve"),
     ("known-wrong scheme", ["-scene", "paper32", "-sph_weights", "consistent", "-sph_cspm", "all"], "is refused"),
     ("split cavitation with kernel weights", ["-scene", "paper33", "-sph_scheme", "paper", "-sph_cavitation", "split"], "-sph_cavitation split needs -sph_weights consistent"),
     ("negative CFL", ["-scene", "paper32", "-sph_cfl", "-1"], "-sph_cfl must be a positive finite number"),

@@ -66,6 +66,9 @@ VARIANTS = [
     ("paper33-mbar -sph_cspm boundary", ["-scene", "paper33-mbar", "-sph_cspm", "boundary", "-scene_refine", "0.5"]),
     ("toro2 ssp rks3", ["-scene", "toro2", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-scene_refine", "0.5"]),
     ("paper31 arkode", ["-scene", "paper31", "-ts_type", "arkode", "-scene_refine", "0.5"]),
+    # the particle volume evolved: split faces, and kernel weights across a periodic end
+    ("paper33 -sph_evolve volume", ["-scene", "paper33", "-sph_evolve", "volume", "-scene_refine", "0.5"]),
+    ("acoustic -sph_evolve volume -sph_scheme paper (periodic, kernel)", ["-scene", "acoustic", "-sph_evolve", "volume", "-sph_scheme", "paper"]),
     # every rank builds only its own particles (and its halo's masses): the jitter is a function of the index
     ("toro1 jittered", ["-scene", "toro1", "-scene_jitter", "0.3,5", "-scene_refine", "0.5"]),
     # split cavitation (the periodic wrap contact opens the vacuum, the centre one collides)

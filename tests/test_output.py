@@ -64,6 +64,24 @@ for label, extra, tol in (("fixed step", ["-ts_adapt_type", "none", "-ts_dt", "2
     diff = max(abs(a - b) / max(1.0, abs(b)) for q in ("x", "u", "rho", "p") for a, b in zip(full[q], cont[q]))
     T.check("restart, %s: 160 steps = 80 + restart for 80, max difference %.1e <= %g" % (label, diff, tol),
             diff <= tol and s3["steps"] == 160 and s1["steps"] == 160 and s3["t"] == s1["t"], "(steps %s, t %s)" % (s3["steps"], s3["t"]))
+# the particle volume evolved (-sph_evolve volume): the state dataset holds D, its restart is the same bits;
+# a density snapshot restarts a volume run (rho -> D = m/rho) with the density run's answer to the integration error
+VOL = ["-ts_adapt_type", "none", "-ts_dt", "2e-4", "-sph_evolve", "volume"]
+_, full, _ = T.run(BASE + VOL + ["-ts_max_steps", "160"], csv_out=True)
+T.run(BASE + VOL + ["-ts_max_steps", "80", "-sph_output", P("half_volume.h5")])
+with h5py.File(P("half_volume.h5"), "r") as g:
+    D_file = np.array(g["state"][-1]).reshape(-1, 4)[:, 2]
+    m_file, rho_file = np.array(g["m"][-1]), np.array(g["rho"][-1])
+    T.check("-sph_evolve volume: the state holds D = m/rho, /rho the density", g.attrs["evolve"].decode() == "volume" and np.allclose(D_file, m_file / rho_file, rtol=1e-15, atol=0),
+            "(evolve attribute %s)" % g.attrs["evolve"])
+_, cont, _ = T.run(BASE + VOL + ["-ts_max_steps", "160", "-sph_restart", P("half_volume.h5")], csv_out=True)
+diff = max(abs(a - b) / max(1.0, abs(b)) for q in ("x", "u", "rho", "p") for a, b in zip(full[q], cont[q]))
+T.check("restart, -sph_evolve volume: 160 steps = 80 + restart for 80, max difference %.1e <= 0" % diff, diff == 0, "")
+_, dens, _ = T.run(BASE + VOL[:4] + ["-ts_max_steps", "160"], csv_out=True)
+T.run(BASE + VOL[:4] + ["-ts_max_steps", "80", "-sph_output", P("half_density.h5")])
+_, cont, _ = T.run(BASE + VOL + ["-ts_max_steps", "160", "-sph_restart", P("half_density.h5")], csv_out=True)
+diff = max(abs(a - b) / max(1.0, abs(b)) for q in ("x", "u", "rho", "p") for a, b in zip(dens[q], cont[q]))
+T.check("a density snapshot restarts a volume run: max difference to the density run %.1e < 1e-4 (the two modes' integration error)" % diff, 0 < diff < 1e-4, "")
 with h5py.File(P("half.h5"), "r") as g:
     K = len(g["time"])
 _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-sph_restart", P("half.h5")], expect_fail=True)

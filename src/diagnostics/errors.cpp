@@ -37,10 +37,11 @@ PetscErrorCode SPHProfiles(const SPHContext *sph, Vec U, const Scene &scene, con
     if (sph->domain_periodic()) x = sph->x_left + std::fmod(std::fmod(x - sph->x_left, sph->length()) + sph->length(), sph->length());
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     prof->x.push_back(x);
-    prof->rho.push_back(s[SRHO]);
+    const PetscReal rho = StateDensity(sph->scheme.evolve, s, sph->own_m(g));
+    prof->rho.push_back(rho);
     prof->u.push_back(s[SU]);
     prof->e.push_back(e);
-    prof->p.push_back((sph->own_gamma(g) - 1) * s[SRHO] * e);
+    prof->p.push_back((sph->own_gamma(g) - 1) * rho * e);
     prof->m.push_back(sph->own_m(g));
     if (ref) {
       const ReferenceState r = ref->sample(x);

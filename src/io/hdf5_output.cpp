@@ -73,14 +73,15 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
       const PetscScalar *s = u + NFIELDS * i;
       const PetscReal gamma = sph->own_gamma(sph->own_lo + i);
       const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-      const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
+      const PetscReal rho = StateDensity(sph->scheme.evolve, s, sph->own_m(sph->own_lo + i));
+      const PetscReal p = std::max(0.0, eos_pressure(gamma, rho, e));
       switch (q) {
       case 0: f[i] = s[SX]; break;
       case 1: f[i] = s[SU]; break;
-      case 2: f[i] = s[SRHO]; break;
+      case 2: f[i] = rho; break;
       case 3: f[i] = e; break;
       case 4: f[i] = p; break;
-      case 5: f[i] = eos_sound_speed(gamma, s[SRHO], p); break;
+      case 5: f[i] = eos_sound_speed(gamma, rho, p); break;
       case 6: f[i] = sph->own_m(sph->own_lo + i); break;
       case 7: f[i] = gamma; break;
       default: {
@@ -124,6 +125,7 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_left", PETSC_STRING, BCTypes[sph->domain_left]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_right", PETSC_STRING, BCTypes[sph->domain_right]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "energy", PETSC_STRING, EnergyModes[sph->scheme.energy]));
+    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "evolve", PETSC_STRING, EvolveModes[sph->scheme.evolve]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "config", PETSC_STRING, config_.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "options", PETSC_STRING, options));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "version", PETSC_STRING, CSPH_VERSION));
@@ -212,7 +214,8 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
   std::vector<SnapshotTime> times;
   PetscViewer v;
   PetscInt n;
-  char *bc_left, *bc_right, *energy;
+  char *bc_left, *bc_right, *energy, *evolve = nullptr;
+  PetscBool has_evolve;
   PetscFunctionBeginUser;
   {
     FILE *fp = std::fopen(path.c_str(), "r");
@@ -230,7 +233,10 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
   PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "bc_left", PETSC_STRING, nullptr, &bc_left));
   PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "bc_right", PETSC_STRING, nullptr, &bc_right));
   PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "energy", PETSC_STRING, nullptr, &energy));
-  const std::string left = bc_left, right = bc_right, file_energy = energy;
+  PetscCall(PetscViewerHDF5HasAttribute(v, "/", "evolve", &has_evolve)); // files before -sph_evolve evolved the density
+  if (has_evolve) PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "evolve", PETSC_STRING, nullptr, &evolve));
+  const std::string left = bc_left, right = bc_right, file_energy = energy, file_evolve = has_evolve ? evolve : EvolveModes[EVOLVE_DENSITY];
+  PetscCall(PetscFree(evolve));
   PetscCall(PetscFree(bc_left));
   PetscCall(PetscFree(bc_right));
   PetscCall(PetscFree(energy));
@@ -272,6 +278,12 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
     const PetscReal sign = sph->scheme.energy == ENERGY_TOTAL ? 1.0 : -1.0;
     PetscCall(VecGetArray(U, &u));
     for (PetscInt i = 0; i < sph->n_owned(); ++i) u[NFIELDS * i + SW] += sign * 0.5 * u[NFIELDS * i + SU] * u[NFIELDS * i + SU];
+    PetscCall(VecRestoreArray(U, &u));
+  }
+  if (file_evolve != EvolveModes[sph->scheme.evolve]) { // the file evolved the other density variable: rho <-> D = m/rho
+    PetscScalar *u;
+    PetscCall(VecGetArray(U, &u));
+    for (PetscInt i = 0; i < sph->n_owned(); ++i) u[NFIELDS * i + SRHO] = sph->own_m(sph->own_lo + i) / u[NFIELDS * i + SRHO];
     PetscCall(VecRestoreArray(U, &u));
   }
   *when = times[k];

@@ -56,6 +56,7 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
   }
   sph->gamma_max = sph->n ? *std::max_element(sph->gamma.begin(), sph->gamma.end()) : 0;
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->dp_rise, &sph->Rrho}) v->assign((size_t)sph->n, 0.0); // Rrho: also the CFL bound's work space
+  sph->rho.assign(sph->scheme.evolve == EVOLVE_VOLUME ? (size_t)sph->n : 0, 0.0);
   const size_t sums = sph->scheme.weights == WEIGHTS_KERNEL ? (size_t)sph->n : 0; // the contact form keeps no pair sums
   for (std::vector<PetscReal> *v : {&sph->B, &sph->S, &sph->P, &sph->Re, &sph->RE, &sph->vstar_left, &sph->vstar_right}) v->assign(sums, 0.0);
   sph->p_contact.assign((size_t)sph->n + 1, 0.0);

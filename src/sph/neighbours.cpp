@@ -1,4 +1,4 @@
-// Derived fields of the state (D, p, c) and the interacting pairs: nearest neighbours for the
+// Derived fields of the state (rho, D, p, c) and the interacting pairs: nearest neighbours for the
 // consistent weights; every pair with r < D_i + D_j for kernel weights (method.md §e).
 // References: Xu, Tang & Zhang (2006) §3 (h_ij = (D_i + D_j)/2); docs/method.md.
 #include "physics/eos.hpp"
@@ -10,15 +10,16 @@ namespace csph {
 
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u) { SPHComputeDerived(sph, u, 0, sph->n); }
 
-// Written for the vectoriser: restrict pointers, the energy variable a template parameter.
-template <bool Total>
-static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict gamma, PetscReal *__restrict D,
-                    PetscReal *__restrict p, PetscReal *__restrict c, PetscInt lo, PetscInt hi) {
+// Written for the vectoriser: restrict pointers, the energy and density variables template parameters.
+template <bool Total, bool Volume>
+static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict gamma, PetscReal *__restrict rho_out,
+                    PetscReal *__restrict D, PetscReal *__restrict p, PetscReal *__restrict c, PetscInt lo, PetscInt hi) {
   for (PetscInt i = lo; i < hi; ++i) {
     const PetscScalar *s = u + NFIELDS * i;
-    const PetscReal rho = s[SRHO];
+    const PetscReal rho = Volume ? m[i] / s[SRHO] : s[SRHO];
     const PetscReal e_i = Total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-    D[i] = m[i] / rho;
+    if (Volume) rho_out[i] = rho;
+    D[i] = Volume ? s[SRHO] : m[i] / rho;
     // a cold state may carry round-off-negative e: no tension in a gas (the state check
     // rejects a genuinely negative energy); p = 0 gives c = 0 (eos.hpp)
     const PetscReal p_i = std::max(0.0, eos_pressure(gamma[i], rho, e_i));
@@ -28,8 +29,11 @@ static void Derived(const PetscScalar *__restrict u, const PetscReal *__restrict
 }
 
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
-  if (sph->scheme.energy == ENERGY_TOTAL) Derived<true>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->p.data(), sph->c.data(), lo, hi);
-  else Derived<false>(u, sph->m.data(), sph->gamma.data(), sph->D.data(), sph->p.data(), sph->c.data(), lo, hi);
+  const PetscReal *m = sph->m.data(), *g = sph->gamma.data();
+  PetscReal *rho = sph->rho.data(), *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data();
+  const bool total = sph->scheme.energy == ENERGY_TOTAL;
+  if (sph->scheme.evolve == EVOLVE_VOLUME) total ? Derived<true, true>(u, m, g, rho, D, p, c, lo, hi) : Derived<false, true>(u, m, g, rho, D, p, c, lo, hi);
+  else total ? Derived<true, false>(u, m, g, rho, D, p, c, lo, hi) : Derived<false, false>(u, m, g, rho, D, p, c, lo, hi);
 }
 
 void SPHFindPairs(SPHContext *sph, const PetscScalar *u, const QuiescentWindows *quiet) {

@@ -87,7 +87,7 @@ void SPHFindQuiescent(SPHContext *sph, const PetscScalar *u, bool enabled) {
     return;
   }
   auto x = [&](PetscInt i) { return u[NFIELDS * i + SX]; };
-  auto D = [&](PetscInt i) { return sph->m[i] / u[NFIELDS * i + SRHO]; }; // as SPHComputeDerived: the same bits
+  auto D = [&](PetscInt i) { return StateVolume(sph->scheme.evolve, u + NFIELDS * i, sph->m[i]); }; // as SPHComputeDerived: the same bits
   const PetscInt gap = 2 * k + 1; // windows closer than this are merged: their halos never overlap
 
   // periodic ends: the wrap pair's stencil is kept active (the scan below does not cross the end)

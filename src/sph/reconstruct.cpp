@@ -28,31 +28,33 @@ template <> inline PetscReal Limit<LIMITER_MC>(PetscReal a, PetscReal b) {
 }
 
 // The slopes of particles [lo, hi), all with both neighbours i - 1, i + 1 (no end, no wrap, no flattening).
-template <LimiterType T>
-static void InteriorSlopes(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict inv_m_contact, const PetscReal *__restrict p,
-                           PetscReal *__restrict dq_rho, PetscReal *__restrict dq_u, PetscReal *__restrict dq_p, PetscInt lo, PetscInt hi) {
+// Volume (-sph_evolve volume): rho from the derived array, not from the state.
+template <LimiterType T, bool Volume>
+static void InteriorSlopes(const PetscScalar *__restrict u, const PetscReal *__restrict m, const PetscReal *__restrict inv_m_contact, const PetscReal *__restrict rho,
+                           const PetscReal *__restrict p, PetscReal *__restrict dq_rho, PetscReal *__restrict dq_u, PetscReal *__restrict dq_p, PetscInt lo, PetscInt hi) {
   for (PetscInt i = lo; i < hi; ++i) {
     const PetscReal inv_ma = inv_m_contact[i], inv_mb = inv_m_contact[i + 1], half_m = 0.5 * m[i];
     const PetscScalar *a = u + NFIELDS * (i - 1), *s = u + NFIELDS * i, *b = u + NFIELDS * (i + 1);
-    dq_rho[i] = half_m * Limit<T>((s[SRHO] - a[SRHO]) * inv_ma, (b[SRHO] - s[SRHO]) * inv_mb);
+    if (Volume) dq_rho[i] = half_m * Limit<T>((rho[i] - rho[i - 1]) * inv_ma, (rho[i + 1] - rho[i]) * inv_mb);
+    else dq_rho[i] = half_m * Limit<T>((s[SRHO] - a[SRHO]) * inv_ma, (b[SRHO] - s[SRHO]) * inv_mb);
     dq_u[i] = half_m * Limit<T>((s[SU] - a[SU]) * inv_ma, (b[SU] - s[SU]) * inv_mb);
     dq_p[i] = half_m * Limit<T>((p[i] - p[i - 1]) * inv_ma, (p[i + 1] - p[i]) * inv_mb);
   }
 }
 
-template <LimiterType T> static void Slopes(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
+template <LimiterType T, bool Volume> static void Slopes(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi) {
   const PetscInt n = sph->n;
   const bool periodic = sph->periodic();
-  const PetscReal *m = sph->m.data(), *p = sph->p.data();
-  auto q = [&](PetscInt k, int f) { return f == 2 ? p[k] : u[NFIELDS * k + (f == 0 ? SRHO : SU)]; };
+  const PetscReal *m = sph->m.data(), *rho = sph->rho.data(), *p = sph->p.data();
+  auto q = [&](PetscInt k, int f) { return f == 2 ? p[k] : f == 0 ? SPHDensity<Volume>(sph, u, k) : u[NFIELDS * k + SU]; };
   std::vector<PetscReal> *out[3] = {&sph->dq_rho, &sph->dq_u, &sph->dq_p};
   const PetscReal flatten = sph->scheme.reconstruct_flatten;
   if (flatten == 0 && n >= 3) { // the usual case: a branch-free interior, the two ends and the wrap below
     const PetscInt a = std::max<PetscInt>(lo, 1), b = std::min(hi, n - 1);
     if (a < b) {
-      InteriorSlopes<T>(u, m, sph->inv_m_contact.data(), p, sph->dq_rho.data(), sph->dq_u.data(), sph->dq_p.data(), a, b);
-      if (lo < a) Slopes<T>(sph, u, lo, a);
-      if (b < hi) Slopes<T>(sph, u, b, hi);
+      InteriorSlopes<T, Volume>(u, m, sph->inv_m_contact.data(), rho, p, sph->dq_rho.data(), sph->dq_u.data(), sph->dq_p.data(), a, b);
+      if (lo < a) Slopes<T, Volume>(sph, u, lo, a);
+      if (b < hi) Slopes<T, Volume>(sph, u, b, hi);
       return;
     }
   }
@@ -87,10 +89,11 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u) {
     for (size_t k = 1; k < n; ++k) sph->inv_m_contact[k] = 2.0 / (sph->m[k - 1] + sph->m[k]);
   }
   for (const Window &w : sph->quiet.near) { // the particles of the pairs solved (all of them without skipping)
+    const bool volume = sph->scheme.evolve == EVOLVE_VOLUME;
     switch (sph->scheme.limiter) {
-    case LIMITER_MINMOD: Slopes<LIMITER_MINMOD>(sph, u, w.lo, w.hi); break;
-    case LIMITER_VANLEER: Slopes<LIMITER_VANLEER>(sph, u, w.lo, w.hi); break;
-    case LIMITER_MC: Slopes<LIMITER_MC>(sph, u, w.lo, w.hi); break;
+    case LIMITER_MINMOD: volume ? Slopes<LIMITER_MINMOD, true>(sph, u, w.lo, w.hi) : Slopes<LIMITER_MINMOD, false>(sph, u, w.lo, w.hi); break;
+    case LIMITER_VANLEER: volume ? Slopes<LIMITER_VANLEER, true>(sph, u, w.lo, w.hi) : Slopes<LIMITER_VANLEER, false>(sph, u, w.lo, w.hi); break;
+    case LIMITER_MC: volume ? Slopes<LIMITER_MC, true>(sph, u, w.lo, w.hi) : Slopes<LIMITER_MC, false>(sph, u, w.lo, w.hi); break;
     }
   }
 }

@@ -14,7 +14,7 @@ namespace csph {
 // in the mass coordinate (m_{i+1/2} = (m_i + m_{i+1})/2, the mass distance between the two centres).
 // The particle's state at its right contact is q_i + dq_i, at its left contact q_i - dq_i. The end
 // particles of a non-periodic chain get dq = 0 (first order, on their boundary side and inside).
-// Needs sph->p (SPHComputeDerived) and sph->quiet (SPHFindQuiescent: slopes on its `near` particles only).
+// Needs sph->p (and rho, -sph_evolve volume; SPHComputeDerived) and sph->quiet (SPHFindQuiescent: slopes on its `near` particles only).
 // Recomputed from the state at every RHS: nothing is kept.
 void SPHReconstruct(SPHContext *sph, const PetscScalar *u);
 
@@ -22,8 +22,10 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u);
 // and j's left-contact state, with c from the reconstructed rho and p. Falls back to the particles'
 // own states (first order) for the whole pair when a reconstructed rho or p is not positive.
 // Returns true when the reconstructed states were used. Inline: it runs once per pair.
+template <bool Volume>
 inline bool SPHReconstructedPair(const SPHContext *sph, const PetscScalar *u, PetscInt i, PetscInt j, PairState *L, PairState *R) {
-  const PetscReal rho_L = u[NFIELDS * i + SRHO] + sph->dq_rho[i], rho_R = u[NFIELDS * j + SRHO] - sph->dq_rho[j];
+  const PetscReal rho_i = SPHDensity<Volume>(sph, u, i), rho_j = SPHDensity<Volume>(sph, u, j);
+  const PetscReal rho_L = rho_i + sph->dq_rho[i], rho_R = rho_j - sph->dq_rho[j];
   const PetscReal p_L = sph->p[i] + sph->dq_p[i], p_R = sph->p[j] - sph->dq_p[j];
   if (rho_L > 0 && rho_R > 0 && p_L > 0 && p_R > 0) {
     const PetscReal g_L = sph->gamma[i], g_R = sph->gamma[j];
@@ -31,8 +33,8 @@ inline bool SPHReconstructedPair(const SPHContext *sph, const PetscScalar *u, Pe
     *R = {rho_R, u[NFIELDS * j + SU] - sph->dq_u[j], p_R, eos_sound_speed(g_R, rho_R, p_R), g_R};
     return true;
   }
-  *L = {u[NFIELDS * i + SRHO], u[NFIELDS * i + SU], sph->p[i], sph->c[i], sph->gamma[i]};
-  *R = {u[NFIELDS * j + SRHO], u[NFIELDS * j + SU], sph->p[j], sph->c[j], sph->gamma[j]};
+  *L = {rho_i, u[NFIELDS * i + SU], sph->p[i], sph->c[i], sph->gamma[i]};
+  *R = {rho_j, u[NFIELDS * j + SU], sph->p[j], sph->c[j], sph->gamma[j]};
   return false;
 }
 

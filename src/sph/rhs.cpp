@@ -21,6 +21,7 @@ namespace csph {
 // Kernel weights (the paper and contact schemes): the pairs of SPHFindPairs, the particles' own states.
 template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
+  const bool volume = sph->scheme.evolve == EVOLVE_VOLUME; // kernel weights: a predictable branch beside the kernel's cost
   PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
   PetscReal *vstar_left = sph->vstar_left.data(), *vstar_right = sph->vstar_right.data();
   const PetscReal sw = sph->scheme.riemann_switch;
@@ -29,8 +30,8 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
   for (const Pair &pr : sph->pairs) {
     const PetscInt i = pr.i, j = pr.j;
     const PetscReal r = pr.r, v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
-    const PairState L = {u[NFIELDS * i + SRHO], v_i, p[i], c[i], gamma[i]};
-    const PairState R = {u[NFIELDS * j + SRHO], v_j, p[j], c[j], gamma[j]};
+    const PairState L = {volume ? SPHDensity<true>(sph, u, i) : SPHDensity<false>(sph, u, i), v_i, p[i], c[i], gamma[i]};
+    const PairState R = {volume ? SPHDensity<true>(sph, u, j) : SPHDensity<false>(sph, u, j), v_j, p[j], c[j], gamma[j]};
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
     const PetscReal dW = kernel_dw(r, 0.5 * (D[i] + D[j]));     // W'(r_ij, h_ij)
@@ -66,10 +67,10 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
 // reconstructed rho or p <= 0 -- p_contact is NaN, for the caller to solve one by one.
 // (Out of line with restrict parameters gcc vectorises the loop over the pairs; that measured ~10%
 // slower per RHS: the strided loads of the state cost more than the packed sqrt and division save.)
-template <bool Strength, bool Muscl, bool Split>
+template <bool Strength, bool Muscl, bool Split, bool Volume>
 static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restrict u, PetscReal sw, PetscInt i, PetscInt j, PetscInt k) {
   const PetscReal *__restrict p = sph->p.data(), *__restrict gamma = sph->gamma.data();
-  PetscReal rho_L = u[NFIELDS * i + SRHO], rho_R = u[NFIELDS * j + SRHO], u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
+  PetscReal rho_L = SPHDensity<Volume>(sph, u, i), rho_R = SPHDensity<Volume>(sph, u, j), u_L = u[NFIELDS * i + SU], u_R = u[NFIELDS * j + SU];
   PetscReal p_L = p[i], p_R = p[j], Z_L, Z_R;
   bool ok = true;
   if (Muscl) { // reconstruct.hpp: the states at the contact
@@ -100,7 +101,8 @@ static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restric
 // Muscl: the pair states are the reconstructed contact states of reconstruct.hpp.
 // Split: -sph_cavitation split, a contact whose two states open a vacuum becomes two free surfaces, each
 // side's face at its escape velocity as at a free end (method.md §c), p* = 0.
-template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
+// Volume: -sph_evolve volume (rho from the derived array, SPHDensity).
+template <RiemannType T, bool Muscl, bool Split, bool Volume> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   PetscReal *p_contact = sph->p_contact.data(), *v_contact = sph->v_contact.data();
   const PetscReal sw = sph->scheme.riemann_switch;
@@ -122,10 +124,10 @@ template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHCont
   auto contact = [&](PetscInt i, PetscInt j, PetscInt k) {
     PairState L, R;
     if (Muscl) {
-      if (!SPHReconstructedPair(sph, u, i, j, &L, &R)) ++fallbacks;
+      if (!SPHReconstructedPair<Volume>(sph, u, i, j, &L, &R)) ++fallbacks;
     } else {
-      L = {u[NFIELDS * i + SRHO], u[NFIELDS * i + SU], p[i], c[i], gamma[i]};
-      R = {u[NFIELDS * j + SRHO], u[NFIELDS * j + SU], p[j], c[j], gamma[j]};
+      L = {SPHDensity<Volume>(sph, u, i), u[NFIELDS * i + SU], p[i], c[i], gamma[i]};
+      R = {SPHDensity<Volume>(sph, u, j), u[NFIELDS * j + SU], p[j], c[j], gamma[j]};
     }
     if (Split && split(L, R, k)) return;
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
@@ -143,12 +145,12 @@ template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHCont
       continue;
     }
     // the acoustic solutions of every pair in one branch-free pass; then the strong, cold or MUSCL-fallback ones
-    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl, Split>(sph, u, sw, i, i + 1, i + 1);
+    for (PetscInt i = w.lo; i < w.hi; ++i) AcousticContact<T == RIEMANN_AUTO, Muscl, Split, Volume>(sph, u, sw, i, i + 1, i + 1);
     for (PetscInt i = w.lo; i < w.hi; ++i) settle(i, i + 1, i + 1);
   }
   if (sph->periodic() && n > 1) { // the wrap contact, as the interior ones (so P ranks, where it is interior, agree bit for bit)
     if (acoustic_first) {
-      AcousticContact<T == RIEMANN_AUTO, Muscl, Split>(sph, u, sw, n - 1, 0, n);
+      AcousticContact<T == RIEMANN_AUTO, Muscl, Split, Volume>(sph, u, sw, n - 1, 0, n);
       settle(n - 1, 0, n);
     } else contact(n - 1, 0, n);
     p_contact[0] = p_contact[n];
@@ -164,34 +166,39 @@ template <RiemannType T, bool Muscl, bool Split> static void ContactLoop(SPHCont
 //   Re = k (aL pL (vL - v) - aR pR (vR - v)), RE = k (aL pL vL - aR pR vR), B = -k (aL rL + aR rR);
 // eqs. (4)-(6) or, Normalise, the CSPM forms (10)-(12). Interior particles (aL = aR = 1, no CSPM)
 // reduce to Lagrangian Godunov fluxes: drho = rho^2/m (vL - vR), dv = (pL - pR)/m, dE = (pL vL - pR vR)/m.
-template <bool Normalise, bool ContactMotion, bool Total>
-static inline void ContactRates(const PetscScalar *s, PetscReal p_i, PetscReal D_i, PetscReal aL, PetscReal pL, PetscReal vL, PetscReal rL, PetscReal aR,
-                                PetscReal pR, PetscReal vR, PetscReal rR, PetscScalar *fi) {
-  const PetscReal rho = s[SRHO], v = s[SU], k = 0.5 / D_i;
+// Volume (-sph_evolve volume): the rate of D = m/rho instead, dD = -(D/rho) drho, which in the contact
+// form is aR (vR - v) - aL (vL - v): in the interior vR - vL, linear in the contact velocities (eq. V1).
+template <bool Normalise, bool ContactMotion, bool Total, bool Volume>
+static inline void ContactRates(const PetscScalar *s, PetscReal rho, PetscReal p_i, PetscReal D_i, PetscReal aL, PetscReal pL, PetscReal vL, PetscReal rL,
+                                PetscReal aR, PetscReal pR, PetscReal vR, PetscReal rR, PetscScalar *fi) {
+  const PetscReal v = s[SU], k = 0.5 / D_i;
   const PetscReal Rrho = k * (aL * (vL - v) - aR * (vR - v)), P = k * (aL * pL - aR * pR);
   const PetscReal Re = k * (aL * pL * (vL - v) - aR * pR * (vR - v));
-  PetscReal drho, dv, de, dE;
+  PetscReal drho, dD, dv, de, dE;
   if (Normalise) {
     const PetscReal inv_B = -1.0 / (k * (aL * rL + aR * rR)), S = k * (aL - aR);
     drho = -2.0 * rho * Rrho * inv_B;             // (10)
+    dD = 2.0 * D_i * Rrho * inv_B;                // -(D/rho) (10)
     dv = -2.0 / rho * (P - p_i * S) * inv_B;      // (11)
     de = -2.0 / rho * Re * inv_B;                 // (12)
     dE = de + v * dv;
   } else {
     drho = 2.0 * rho * Rrho;                      // (4)
+    dD = aR * vR - aL * vL - (aR - aL) * v;       // -(D/rho) (4), eq. (V1)
     dv = 2.0 / rho * P;                           // (5)
     de = 2.0 / rho * Re;                          // (6)
     dE = 2.0 / rho * k * (aL * pL * vL - aR * pR * vR); // (5)+(6): a flux difference, sum m E conserved
   }
   fi[SX] = ContactMotion ? 0.5 * ((aL ? vL : v) + (aR ? vR : v)) : v; // §k fix A (no contact: own velocity)
   fi[SU] = dv;
-  fi[SRHO] = drho;
+  fi[SRHO] = Volume ? dD : drho;
   fi[SW] = Total ? dE : de;
 }
 
 // Rates of the active own particles [lo, hi) of the consistent scheme; the interior loop has no
 // branch and vectorises, the two end particles take their boundary contacts (and CSPM) apart.
-template <bool ContactMotion, bool Total> static void ContactRatesLoop(const SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi, PetscScalar *f) {
+template <bool ContactMotion, bool Total, bool Volume>
+static void ContactRatesLoop(const SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi, PetscScalar *f) {
   const PetscInt n = sph->n, own = sph->own_begin;
   const PetscReal *p = sph->p.data(), *D = sph->D.data(), *pc = sph->p_contact.data(), *vc = sph->v_contact.data();
   const bool cspm_ends = sph->scheme.cspm != CSPM_OFF && !sph->periodic(); // consistent + CSPM all is refused
@@ -200,15 +207,15 @@ template <bool ContactMotion, bool Total> static void ContactRatesLoop(const SPH
     const PetscReal aL = left ? sph->contact_present[0] : 1.0, aR = right ? sph->contact_present[1] : 1.0;
     const PetscReal rL = left ? D[i] : u[NFIELDS * i + SX] - u[NFIELDS * (i - 1) + SX];
     const PetscReal rR = right ? D[i] : u[NFIELDS * (i + 1) + SX] - u[NFIELDS * i + SX];
-    if (cspm_ends) ContactRates<true, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
-    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
+    if (cspm_ends) ContactRates<true, ContactMotion, Total, Volume>(u + NFIELDS * i, SPHDensity<Volume>(sph, u, i), p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
+    else ContactRates<false, ContactMotion, Total, Volume>(u + NFIELDS * i, SPHDensity<Volume>(sph, u, i), p[i], D[i], aL, pc[i], vL, rL, aR, pc[i + 1], vR, rR, f + NFIELDS * (i - own));
   };
   const PetscInt lo0 = lo, hi0 = hi;
   if (lo == 0 && hi > 0) end(lo, vc[lo], vc[lo + 1]), ++lo;
   const bool last = hi == n && hi > lo;
   if (last) --hi;
   for (PetscInt i = lo; i < hi; ++i)
-    ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], 1.0, pc[i], vc[i], 0.0, 1.0, pc[i + 1], vc[i + 1], 0.0, f + NFIELDS * (i - own));
+    ContactRates<false, ContactMotion, Total, Volume>(u + NFIELDS * i, SPHDensity<Volume>(sph, u, i), p[i], D[i], 1.0, pc[i], vc[i], 0.0, 1.0, pc[i + 1], vc[i + 1], 0.0, f + NFIELDS * (i - own));
   if (last) end(n - 1, vc[n - 1], vc[n]);
   if (sph->split.empty()) return;
   // split contacts (-sph_cavitation split): the particles beside them again, with their faces' velocities
@@ -223,7 +230,7 @@ template <bool ContactMotion, bool Total> static void ContactRatesLoop(const SPH
     const SplitContact *left = find(i == 0 && wrap ? n : i), *right = find(i + 1);
     const PetscReal vL = left ? left->face_right : vc[i], vR = right ? right->face_left : vc[i + 1];
     if (i == 0 || i == n - 1) end(i, vL, vR);
-    else ContactRates<false, ContactMotion, Total>(u + NFIELDS * i, p[i], D[i], 1.0, pc[i], vL, 0.0, 1.0, pc[i + 1], vR, 0.0, f + NFIELDS * (i - own));
+    else ContactRates<false, ContactMotion, Total, Volume>(u + NFIELDS * i, SPHDensity<Volume>(sph, u, i), p[i], D[i], 1.0, pc[i], vL, 0.0, 1.0, pc[i + 1], vR, 0.0, f + NFIELDS * (i - own));
   };
   for (const SplitContact &s : split) { // a particle between two split contacts is redone twice, to the same rates
     redo(s.k - 1);
@@ -261,7 +268,7 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const PetscInt b = side == 0 ? 0 : sph->n - 1;
   const PetscReal s = side == 0 ? -1.0 : 1.0;
   const PetscReal v_b = u[NFIELDS * b + SU];
-  const PairState Sb = {u[NFIELDS * b + SRHO], s * v_b, sph->p[b], sph->c[b], sph->gamma[b]};
+  const PairState Sb = {StateDensity(sph->scheme.evolve, u + NFIELDS * b, sph->m[b]), s * v_b, sph->p[b], sph->c[b], sph->gamma[b]};
   PetscReal p_star, v_star;
   if (bc == BC_FREE) {
     p_star = 0;
@@ -306,9 +313,10 @@ PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]) {
     const PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
     const PetscReal gamma = sph->own_gamma(g);
     const PetscReal e = sph->scheme.energy == ENERGY_TOTAL ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
-    const PetscReal p = std::max(0.0, eos_pressure(gamma, s[SRHO], e));
+    const PetscReal rho = StateDensity(sph->scheme.evolve, s, sph->own_m(g));
+    const PetscReal p = std::max(0.0, eos_pressure(gamma, rho, e));
     const PetscReal axis = side == 0 ? -1.0 : 1.0;
-    const PairState Sb = {s[SRHO], axis * s[SU], p, eos_sound_speed(gamma, s[SRHO], p), gamma};
+    const PairState Sb = {rho, axis * s[SU], p, eos_sound_speed(gamma, rho, p), gamma};
     PairState mirror = Sb;
     mirror.u = -Sb.u;
     SolveCounts uncounted;
@@ -350,8 +358,10 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   const bool muscl = sph->scheme.reconstruct == RECONSTRUCT_MUSCL; // kernel weights with muscl are refused (scheme.cpp)
   if (muscl) SPHReconstruct(sph, u);
   const bool split = sph->scheme.cavitation == CAVITATION_SPLIT; // consistent weights only (scheme.cpp)
+  const bool volume = sph->scheme.evolve == EVOLVE_VOLUME;
   switch (sph->scheme.riemann) { // the solver is chosen here, once per evaluation, not per pair
-#define CSPH_CONTACTS(T, M) (split ? ContactLoop<T, M, true>(sph, u) : ContactLoop<T, M, false>(sph, u))
+#define CSPH_CONTACTS_V(T, M, S) (volume ? ContactLoop<T, M, S, true>(sph, u) : ContactLoop<T, M, S, false>(sph, u))
+#define CSPH_CONTACTS(T, M) (split ? CSPH_CONTACTS_V(T, M, true) : CSPH_CONTACTS_V(T, M, false))
 #define CSPH_PAIRS(T) (consistent ? (muscl ? CSPH_CONTACTS(T, true) : CSPH_CONTACTS(T, false)) : PairLoop<T>(sph, u))
   case RIEMANN_ACOUSTIC: CSPH_PAIRS(RIEMANN_ACOUSTIC); break;
   case RIEMANN_DUKOWICZ: CSPH_PAIRS(RIEMANN_DUKOWICZ); break;
@@ -360,6 +370,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
   case RIEMANN_AUTO: CSPH_PAIRS(RIEMANN_AUTO); break;
 #undef CSPH_PAIRS
 #undef CSPH_CONTACTS
+#undef CSPH_CONTACTS_V
   }
   BoundaryPartner(sph, u, 0);
   BoundaryPartner(sph, u, 1);
@@ -375,8 +386,10 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
     for (const Window &w : sph->quiet.active) { // this rank's own particles: the halo's rates belong to other ranks
       const PetscInt lo = std::max(w.lo, sph->own_begin), hi = std::min(w.hi, sph->own_end);
       if (lo >= hi) continue;
-      if (contact_motion) total ? ContactRatesLoop<true, true>(sph, u, lo, hi, f) : ContactRatesLoop<true, false>(sph, u, lo, hi, f);
-      else total ? ContactRatesLoop<false, true>(sph, u, lo, hi, f) : ContactRatesLoop<false, false>(sph, u, lo, hi, f);
+#define CSPH_RATES(M, T) (volume ? ContactRatesLoop<M, T, true>(sph, u, lo, hi, f) : ContactRatesLoop<M, T, false>(sph, u, lo, hi, f))
+      if (contact_motion) total ? CSPH_RATES(true, true) : CSPH_RATES(true, false);
+      else total ? CSPH_RATES(false, true) : CSPH_RATES(false, false);
+#undef CSPH_RATES
     }
   } else {
     const CspmMode cspm = sph->scheme.cspm;
@@ -385,7 +398,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
       for (PetscInt i = std::max(w.lo, sph->own_begin); i < std::min(w.hi, sph->own_end); ++i) { // the halo's rates belong to other ranks
         const PetscScalar *s = u + NFIELDS * i;
         PetscScalar *fi = f + NFIELDS * (i - sph->own_begin);
-        const PetscReal rho = s[SRHO], v = s[SU];
+        const PetscReal rho = volume ? SPHDensity<true>(sph, u, i) : SPHDensity<false>(sph, u, i), v = s[SU];
         const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
         PetscReal drho, dv, de, dE;
         if (normalise) {
@@ -402,7 +415,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
         }
         fi[SX] = contact_motion ? 0.5 * (sph->vstar_left[i] + sph->vstar_right[i]) : v; // §k fix A
         fi[SU] = dv;
-        fi[SRHO] = drho;
+        fi[SRHO] = volume ? -(sph->D[i] / rho) * drho : drho; // -sph_evolve volume: dD = -(D/rho) drho
         fi[SW] = total ? dE : de;
       }
   }

@@ -11,6 +11,7 @@ const char *const CspmModes[] = {"off", "boundary", "all", "CspmMode", "CSPM_", 
 const char *const MotionModes[] = {"particle", "contact", "MotionMode", "MOTION_", nullptr};
 const char *const WeightsModes[] = {"kernel", "consistent", "WeightsMode", "WEIGHTS_", nullptr};
 const char *const EnergyModes[] = {"internal", "total", "EnergyMode", "ENERGY_", nullptr};
+const char *const EvolveModes[] = {"density", "volume", "EvolveMode", "EVOLVE_", nullptr};
 const char *const FreeSurfaceModes[] = {"partner", "none", "FreeSurfaceMode", "FREE_SURFACE_", nullptr};
 const char *const EscapeModes[] = {"dukowicz", "exact", "EscapeMode", "ESCAPE_", nullptr};
 const char *const CavitationModes[] = {"split", "joined", "CavitationMode", "CAVITATION_", nullptr};
@@ -53,6 +54,9 @@ PetscErrorCode SchemeSetFromOptions(MPI_Comm comm, Scheme *s) {
                              "", WeightsModes, (PetscEnum)s->weights, (PetscEnum *)&s->weights, nullptr));
   PetscCall(PetscOptionsEnum("-sph_energy", "Evolved energy: specific internal e, or total e + u^2/2 (conserved exactly by RK)", "", EnergyModes,
                              (PetscEnum)s->energy, (PetscEnum *)&s->energy, nullptr));
+  PetscCall(PetscOptionsEnum("-sph_evolve", "Evolved density variable: rho (density) or the particle volume D = m/rho (volume: dD/dt = v*_R - v*_L, "
+                             "linear in the contact velocities, so total volume and the particles' faces are kept by RK to round-off; "
+                             "with larger steps on strong shocks)", "", EvolveModes, (PetscEnum)s->evolve, (PetscEnum *)&s->evolve, nullptr));
   PetscCall(PetscOptionsEnum("-sph_free_surface", "Free ends: vacuum contact partner (method.md §c) or nothing", "", FreeSurfaceModes,
                              (PetscEnum)s->free_surface, (PetscEnum *)&s->free_surface, nullptr));
   PetscCall(PetscOptionsEnum("-sph_escape", "Escape velocity of the vacuum partner: Dukowicz curve or exact 2c/(gamma-1)", "", EscapeModes,
@@ -110,8 +114,8 @@ PetscErrorCode SchemeDescribe(const Scheme *s, char *buf, size_t len) {
   PetscFunctionBeginUser;
   if (s->reconstruct == RECONSTRUCT_MUSCL) std::snprintf(muscl, sizeof(muscl), " limiter=%s flatten=%g", LimiterTypes[s->limiter], (double)s->reconstruct_flatten);
   std::snprintf(skip, sizeof(skip), "skip_quiescent=%s skip_cfl=%s", s->skip_quiescent ? "on" : "off", s->skip_cfl ? "on" : "off");
-  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s free_surface=%s escape=%s cavitation=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g %s",
-                SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy],
+  std::snprintf(buf, len, "scheme=%s cspm=%s motion=%s weights=%s energy=%s evolve=%s free_surface=%s escape=%s cavitation=%s riemann=%s riemann_switch=%g riemann_newton=%" PetscInt_FMT " reconstruct=%s%s cfl=%g %s",
+                SchemePresets[s->preset], CspmModes[s->cspm], MotionModes[s->motion], WeightsModes[s->weights], EnergyModes[s->energy], EvolveModes[s->evolve],
                 FreeSurfaceModes[s->free_surface], EscapeModes[s->escape], CavitationModes[s->cavitation], RiemannTypes[s->riemann], (double)s->riemann_switch,
                 s->riemann_newton, ReconstructModes[s->reconstruct], muscl, (double)s->cfl, skip);
   PetscFunctionReturn(0);

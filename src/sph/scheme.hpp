@@ -1,5 +1,5 @@
 // The scheme options of the contact SPH (method.md §b, §c, §k): CSPM mode, particle motion, pair
-// weights, energy variable, free surface, pair Riemann solver, CFL; and the named presets.
+// weights, energy and density variables, free surface, pair Riemann solver, CFL; and the named presets.
 // References: Xu, Tang & Zhang (2006); Parshikov & Medin (2002); Chen, Beraun & Carney (1999).
 #pragma once
 #include <petscsys.h>
@@ -10,6 +10,7 @@ typedef enum { CSPM_OFF, CSPM_BOUNDARY, CSPM_ALL } CspmMode;
 typedef enum { MOTION_PARTICLE, MOTION_CONTACT } MotionMode;
 typedef enum { WEIGHTS_KERNEL, WEIGHTS_CONSISTENT } WeightsMode;
 typedef enum { ENERGY_INTERNAL, ENERGY_TOTAL } EnergyMode;
+typedef enum { EVOLVE_DENSITY, EVOLVE_VOLUME } EvolveMode;
 typedef enum { FREE_SURFACE_PARTNER, FREE_SURFACE_NONE } FreeSurfaceMode;
 typedef enum { ESCAPE_DUKOWICZ, ESCAPE_EXACT } EscapeMode;
 typedef enum { CAVITATION_SPLIT, CAVITATION_JOINED } CavitationMode;
@@ -22,6 +23,7 @@ extern const char *const CspmModes[];
 extern const char *const MotionModes[];
 extern const char *const WeightsModes[];
 extern const char *const EnergyModes[];
+extern const char *const EvolveModes[];
 extern const char *const FreeSurfaceModes[];
 extern const char *const EscapeModes[];
 extern const char *const CavitationModes[];
@@ -36,6 +38,7 @@ struct Scheme {
   MotionMode motion = MOTION_CONTACT;
   WeightsMode weights = WEIGHTS_CONSISTENT;
   EnergyMode energy = ENERGY_TOTAL;
+  EvolveMode evolve = EVOLVE_DENSITY; // the state's third field: density rho, or the particle volume D = m/rho (method.md "Evolved variables")
   FreeSurfaceMode free_surface = FREE_SURFACE_PARTNER;
   EscapeMode escape = ESCAPE_DUKOWICZ;
   CavitationMode cavitation = CAVITATION_SPLIT; // consistent weights: a contact that opens a vacuum becomes two free surfaces (method.md §c)

@@ -17,7 +17,7 @@ PetscErrorCode SPHStateFromParticles(const SPHContext *sph, const ParticleSet &p
     PetscScalar *s = u + NFIELDS * (g - sph->own_lo);
     s[SX] = ps.x[i];
     s[SU] = ps.u[i];
-    s[SRHO] = ps.rho[i];
+    s[SRHO] = DensityVariable(sph->scheme.evolve, ps.rho[i], ps.m[i]);
     s[SW] = sph->scheme.energy == ENERGY_TOTAL ? e + 0.5 * ps.u[i] * ps.u[i] : e;
   }
   PetscCall(VecRestoreArray(U, &u));

@@ -12,9 +12,16 @@
 
 namespace csph {
 
-// Evolved state per particle, block size 4: position, velocity, density, energy
-// (specific internal e, or total E = e + u^2/2 with -sph_energy total).
+// Evolved state per particle, block size 4: position, velocity, density variable (rho, or the
+// particle volume D = m/rho with -sph_evolve volume), energy (specific internal e, or total
+// E = e + u^2/2 with -sph_energy total).
 enum { SX = 0, SU = 1, SRHO = 2, SW = 3, NFIELDS = 4 };
+
+// Density and volume of a particle of mass m from its state s, and the evolved variable of a given
+// density (-sph_evolve; the kernels read both from SPHComputeDerived's rho and D).
+inline PetscReal StateDensity(EvolveMode mode, const PetscScalar *s, PetscReal m) { return mode == EVOLVE_VOLUME ? m / s[SRHO] : s[SRHO]; }
+inline PetscReal StateVolume(EvolveMode mode, const PetscScalar *s, PetscReal m) { return mode == EVOLVE_VOLUME ? s[SRHO] : m / s[SRHO]; }
+inline PetscReal DensityVariable(EvolveMode mode, PetscReal rho, PetscReal m) { return mode == EVOLVE_VOLUME ? m / rho : rho; }
 
 // A pair (i, j) with x_j > x_i: j is the front (R) particle along s_ij = +1 (method.md §0).
 struct Pair {
@@ -69,6 +76,7 @@ struct SPHContext {
 
   // derived per evaluation (work space, sized once)
   std::vector<PetscReal> D, p, c;
+  std::vector<PetscReal> rho; // -sph_evolve volume only: m/D (the density mode's kernels read rho from the state, SPHDensity)
   std::vector<PetscReal> dp_rise; // the CFL bound's work space: largest pressure rise p_j - p_i over i's contacts
   std::vector<PetscReal> B, S, Rrho, P, Re, RE; // pair sums, method.md §h step 2
   std::vector<PetscReal> vstar_left, vstar_right; // kernel weights: nearest contact velocities (contact motion)
@@ -97,6 +105,13 @@ struct SPHContext {
   PetscReal own_gamma(PetscInt g) const { return gamma[own_begin + g - own_lo]; }
 };
 
+// The density of window particle i as the kernels read it: the state's own field, or with
+// -sph_evolve volume (Volume) SPHComputeDerived's rho = m/D. A template parameter of the loops, so the
+// choice is made once per evaluation and the density mode's loops are what they were.
+template <bool Volume> inline PetscReal SPHDensity(const SPHContext *sph, const PetscScalar *u, PetscInt i) {
+  return Volume ? sph->rho[i] : u[NFIELDS * i + SRHO];
+}
+
 // Distributes the scene's particles over the ranks of comm by index (own_lo, own_hi), sets up the
 // halo window with its masses, gammas and boundaries, and registers log events. Keeps a pointer
 // to scene (which must outlive sph): a widened halo takes its new particles' masses from it.
@@ -124,7 +139,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);
 // p* of the wall partners of state U (index 0 left, 1 right; 0 where the end is not a wall).
 PetscErrorCode SPHWallPressures(SPHContext *sph, Vec U, PetscReal p_star[2]);
 
-// Derived fields of one state: D = m/rho, p = (gamma-1) rho e, c (eos.hpp).
+// Derived fields of one state: D = m/rho (and rho = m/D, -sph_evolve volume), p = (gamma-1) rho e, c (eos.hpp).
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u);
 void SPHComputeDerived(SPHContext *sph, const PetscScalar *u, PetscInt lo, PetscInt hi); // particles [lo, hi) only
 // Interacting pairs of the state (needs D): nearest neighbours with consistent weights, every

@@ -56,7 +56,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     const bool vacuum = split && OpensVacuum(du, c[i], gamma[i] - 1, c[j], gamma[j] - 1);
     dv_max[i] = std::max(dv_max[i], vacuum ? 2 * c[i] / (gamma[i] - 1) : dv);
     dv_max[j] = std::max(dv_max[j], vacuum ? 2 * c[j] / (gamma[j] - 1) : dv);
-    const PetscReal rho_i = u[NFIELDS * i + SRHO], rho_j = u[NFIELDS * j + SRHO];
+    const PetscReal rho_i = StateDensity(sph->scheme.evolve, u + NFIELDS * i, sph->m[i]), rho_j = StateDensity(sph->scheme.evolve, u + NFIELDS * j, sph->m[j]);
     dp_rise[i] = std::max(dp_rise[i], PressureRise(p[i], rho_i, c[i], gamma[i], p[j], c[j], gamma[j], dv));
     dp_rise[j] = std::max(dp_rise[j], PressureRise(p[j], rho_j, c[j], gamma[j], p[i], c[i], gamma[i], dv));
   };
@@ -101,7 +101,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     const PetscReal v_b = u[NFIELDS * b + SU];
     PetscReal dv = 0;
     if (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_PARTNER) {
-      const PairState Sb = {u[NFIELDS * b + SRHO], 0.0, sph->p[b], sph->c[b], sph->gamma[b]};
+      const PairState Sb = {StateDensity(sph->scheme.evolve, u + NFIELDS * b, sph->m[b]), 0.0, sph->p[b], sph->c[b], sph->gamma[b]};
       dv = EscapeVelocity(sph->scheme.escape, Sb);
     } else if (bc == BC_WALL) dv = 2 * std::fabs(v_b);
     dv_max[b] = std::max(dv_max[b], dv);
@@ -149,7 +149,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   PetscFunctionReturn(0);
 }
 
-// Whether every own particle passes the checks below (finite, rho > 0, e >= 0 to round-off, ordered),
+// Whether every own particle passes the checks below (finite, rho > 0 (or D > 0), e >= 0 to round-off, ordered),
 // as one pass over U's own array that vectorises: minima of rho, e + tol and the gaps, and a sum of
 // 0 * q that is NaN exactly when some q is NaN or infinite; next_x: the position of the particle
 // after the last own one (the next rank's first, unwrapped across a periodic end), if has_next.
@@ -193,7 +193,7 @@ static bool AllPhysical(const SPHContext *sph, const PetscScalar *__restrict own
 // the lowest (kind, global index) is reported by every rank.
 PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscBool *ok) {
   const PetscScalar *u;
-  static const char *names[NFIELDS] = {"position x", "velocity u", "density rho", "energy"};
+  const char *names[NFIELDS] = {"position x", "velocity u", sph->scheme.evolve == EVOLVE_VOLUME ? "particle volume D" : "density rho", "energy"};
   const bool total = sph->scheme.energy == ENERGY_TOTAL;
   char mine[400] = "";
   double key = PETSC_MAX_REAL; // kind * n_global + global index of this rank's first failure
@@ -223,7 +223,7 @@ PetscErrorCode SPHDiagnose(SPHContext *sph, Vec U, char *msg, size_t len, PetscB
     const PetscReal e = total ? s[SW] - 0.5 * s[SU] * s[SU] : s[SW];
     const PetscReal e_tol = 1e-13 * (total ? std::fabs(s[SW]) + 0.5 * s[SU] * s[SU] : 0.0); // round-off of E - u^2/2
     const bool next = i + 1 < sph->n; // the next particle, unless this is the domain's last
-    if (!(s[SRHO] > 0)) PetscCall(PetscSNPrintf(mine, sizeof(mine), "density rho = %g <= 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)s[SRHO], g, (double)s[SX]));
+    if (!(s[SRHO] > 0)) PetscCall(PetscSNPrintf(mine, sizeof(mine), "%s = %g <= 0 at particle %" PetscInt_FMT " (x = %.10g)", names[SRHO], (double)s[SRHO], g, (double)s[SX]));
     else if (e < -e_tol)
       PetscCall(PetscSNPrintf(mine, sizeof(mine), "specific internal energy e = %g < 0 at particle %" PetscInt_FMT " (x = %.10g)", (double)e, g, (double)s[SX]));
     else if (next && !(u[NFIELDS * (i + 1) + SX] > s[SX]))
@@ -269,11 +269,12 @@ PetscErrorCode SPHTotals(const SPHContext *sph, Vec U, Totals *tot) {
     const PetscReal E = total ? s[SW] : s[SW] + 0.5 * v * v;
     const PetscReal e = E - 0.5 * v * v;
     const PetscReal gamma = sph->own_gamma(g);
-    const PetscReal p = std::max(0.0, (gamma - 1) * s[SRHO] * e);
+    const PetscReal rho = StateDensity(sph->scheme.evolve, s, m);
+    const PetscReal p = std::max(0.0, (gamma - 1) * rho * e);
     tot->mass += m;
     tot->momentum += m * v;
     tot->energy += m * E;
-    tot->momentum_scale += m * (std::fabs(v) + std::sqrt(gamma * p / s[SRHO]));
+    tot->momentum_scale += m * (std::fabs(v) + std::sqrt(gamma * p / rho));
   }
   PetscCall(VecRestoreArrayRead(U, &u));
   if (sph->size > 1) PetscCallMPI(MPIU_Allreduce(MPI_IN_PLACE, (PetscReal *)tot, 4, MPIU_REAL, MPIU_SUM, sph->comm));

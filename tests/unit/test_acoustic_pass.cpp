@@ -73,7 +73,7 @@ static PetscErrorCode Check(bool muscl) {
   for (PetscInt k = 1; k < n; ++k) { // contact k between particles k - 1 and k, by the scalar solvers
     PairState L, R;
     if (muscl) {
-      if (!SPHReconstructedPair(&sph, u, k - 1, k, &L, &R)) ++fallbacks;
+      if (!SPHReconstructedPair<false>(&sph, u, k - 1, k, &L, &R)) ++fallbacks;
     } else {
       L = {u[NFIELDS * (k - 1) + SRHO], u[NFIELDS * (k - 1) + SU], sph.p[k - 1], sph.c[k - 1], sph.gamma[k - 1]};
       R = {u[NFIELDS * k + SRHO], u[NFIELDS * k + SU], sph.p[k], sph.c[k], sph.gamma[k]};
