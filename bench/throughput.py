@@ -37,6 +37,7 @@ CASES = {
     "first order": ["-sph_reconstruct", "none"],
     "paper": ["-sph_scheme", "paper"],      # kernel weights, CSPM all
     "contact": ["-sph_scheme", "contact"],  # kernel weights, CSPM off
+    "volume": ["-sph_evolve", "volume"],    # the particle volume evolved (docs/method.md)
 }
 CSV_OUT = os.path.join(HERE, "results", "throughput.csv")
 
