@@ -45,6 +45,13 @@ INTEGRATORS.update({
     # rtol = 1e-4) limits the step; -ts_max_steps stops the step-size collapse it can fall into
     # (docs/stability.md) instead of running until the timeout
     "arkode/BS3(2)-tol1": ["-ts_type", "arkode", "-ts_rtol", "1", "-ts_atol", "1", "-ts_max_steps", "20000"],
+    # MUSCL (the default pair states; the rows above are first order) with either evolved variable,
+    # and the large-step configuration of docs/performance.md (ssp rks3 in 4 stages, SSP coefficient 2)
+    "rk/3bs muscl": ["-sph_reconstruct", "muscl"],
+    "rk/3bs muscl volume": ["-sph_reconstruct", "muscl", "-sph_evolve", "volume"],
+    "ssp/rks3(4) muscl": ["-sph_reconstruct", "muscl", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-ts_ssp_nstages", "4"],
+    "ssp/rks3(4) muscl volume": ["-sph_reconstruct", "muscl", "-sph_evolve", "volume", "-ts_type", "ssp", "-ts_ssp_type", "rks3",
+                                 "-ts_ssp_nstages", "4"],
 })
 DEFAULT = ",".join(INTEGRATORS)
 FIELDS = ["integrator", "scene", "cfl_max", "l1_at_limit", "l1_at_0.1", "rejected_at_limit",
