@@ -7,6 +7,8 @@ the total volume; evolving rho keeps neither. Checked here: the face mismatch an
 to round-off (and that the density mode does not, so the check can fail), the same answer as the
 density mode at the default step, the smaller error at strong shocks with large steps
 (docs/performance.md), the kernel-weight schemes, and the output being density whatever the mode."""
+import os
+
 import csphtest as T
 
 
@@ -60,10 +62,11 @@ T.below("paper32 n = 4000, C = 1: L1(rho) volume / density", v["l1_rho"] / d["l1
 # the large-step configuration (docs/performance.md "Large steps"): the volume with SSP RK3 in 4
 # stages at one forward-Euler bound per step. paper32 n = 4000: measured 3.40e-3 against the
 # default's 3.03e-3 in 0.40x its RHS evaluations; the density mode with the same steps 5.83e-3
-LARGE = ["-sph_evolve", "volume", "-ts_type", "ssp", "-ts_ssp_type", "rks3", "-ts_ssp_nstages", "4", "-sph_cfl", "0.5"]
+# (the shipped options file options/methods/large_steps.opts)
+LARGE = ["-options_file", os.path.join(T.ROOT, "options", "methods", "large_steps.opts")]
 d, _, _ = T.run(["-scene", "paper32", "-scene_refine", "4"])
 v, _, _ = T.run(["-scene", "paper32", "-scene_refine", "4"] + LARGE)
-rho, _, _ = T.run(["-scene", "paper32", "-scene_refine", "4"] + LARGE[2:])
+rho, _, _ = T.run(["-scene", "paper32", "-scene_refine", "4"] + LARGE + ["-sph_evolve", "density"])
 T.below("paper32 n = 4000, large steps: L1(rho) / the default's", v["l1_rho"] / d["l1_rho"], 1.2)
 T.below("paper32 n = 4000, large steps: RHS evaluations / the default's", v["rhs_evals"] / d["rhs_evals"], 0.45)
 T.above("paper32 n = 4000, the same steps evolving rho: L1(rho) / the volume's (the density mode cannot take them)", rho["l1_rho"] / v["l1_rho"], 1.5)
