@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Cavitation figures of docs/stability.md ("Vacuum") and docs/method.md ("Boundaries"): two streams
 moving apart (rho 1, p 0.4, gamma 1.4, u = +-2, +-5, +-20, 200 particles, t = 0.15) with
--sph_cavitation split and joined: split contact solutions, the gap between the innermost particles'
+-sph_cavitation split and joined, and split with -sph_evolve volume (split while the faces are apart): split contact solutions, the gap between the innermost particles'
 faces against the exact vacuum, where their centres lie; and a vacuum that closes again (a slab at
 rest against a wall, p = 1, and one flying off it at u = 10, p = 0.1, towards a second wall): the
 resting slab's momentum, exactly t while the two do not interact, and the gap between the faces.
@@ -45,11 +45,13 @@ def faces_gap(c, k):
 
 rows = []
 c0 = np.sqrt(G * 0.4)
+MODES = {"split": ["-sph_cavitation", "split"], "joined": ["-sph_cavitation", "joined"],
+         "split, volume": ["-sph_cavitation", "split", "-sph_evolve", "volume"]}  # the volume: split while the faces are apart
 for u in (2.0, 5.0, 20.0):
-    for mode in ("split", "joined"):
+    for mode in MODES:
         s, c = run(["-scene_name", "apart", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,%r,0.4,1.4" % -u,
                     "-scene_region1", "0.5,1,100,1,%r,0.4,1.4" % u, "-scene_bc_left", "free", "-scene_bc_right", "free",
-                    "-ts_max_time", "0.15", "-sph_cavitation", mode])
+                    "-ts_max_time", "0.15"] + MODES[mode])
         exact = max(0.0, 2 * (u - 2 * c0 / (G - 1)) * 0.15)
         row = {"case": "apart u=+-%g" % u, "mode": mode, "t": 0.15, "rhs_evals": s["rhs_evals"], "split_contacts": s["split_contacts"],
                "l1_rho": s["l1_rho"], "l1_u": s["l1_u"], "faces_gap": "%.4g" % faces_gap(c, 99), "exact_vacuum": "%.4g" % exact,
@@ -58,9 +60,9 @@ for u in (2.0, 5.0, 20.0):
         print("apart u = +-%-4g %-6s: %s of %s evaluations split, L1(rho) %s, faces %s apart (exact vacuum %s), centres %s %s" % (
             u, mode, row["split_contacts"], row["rhs_evals"], row["l1_rho"], row["faces_gap"], row["exact_vacuum"], row["centre_left"], row["centre_right"]))
 for t in (0.03, 0.04, 0.05, 0.15):
-    for mode in ("split", "joined"):
+    for mode in MODES:
         s, c = run(["-scene_name", "closing", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,0,1,1.4", "-scene_region1", "0.5,1,100,1,10,0.1,1.4",
-                    "-scene_bc_left", "wall", "-scene_bc_right", "wall", "-ts_max_time", repr(t), "-sph_cavitation", mode])
+                    "-scene_bc_left", "wall", "-scene_bc_right", "wall", "-ts_max_time", repr(t)] + MODES[mode])
         P = float((c["m"][:100] * c["u"][:100]).sum())
         row = {"case": "closing", "mode": mode, "t": t, "rhs_evals": s["rhs_evals"], "split_contacts": s["split_contacts"], "l1_rho": "",
                "l1_u": "", "faces_gap": "%.4g" % faces_gap(c, 99), "exact_vacuum": "", "centre_left": "", "centre_right": "",

@@ -347,7 +347,12 @@ static PetscErrorCode Run(RunCtx &run) {
   SnapshotTime restart_at = {0, 0, 0};
   if (has_restart) {
     PetscInt index, count;
-    PetscCall(Hdf5ReadSnapshot(comm, restart_file, restart_K, &sph, U, &restart_at, &index, &count));
+    bool faces_exact;
+    PetscCall(Hdf5ReadSnapshot(comm, restart_file, restart_K, &sph, U, &restart_at, &index, &count, &faces_exact));
+    if (sph.faces_exact && !faces_exact) { // e.g. a -sph_evolve density run's snapshot: its faces drifted
+      SPHFacesNotExact(&sph);
+      PetscCall(PetscInfo(nullptr, "The restart file's faces were not kept exactly: cavitation is decided from the states alone\n"));
+    }
     PetscCheck(!append || index == count - 1, comm, PETSC_ERR_USER_INPUT,
                "Restarting from snapshot %" PetscInt_FMT " of %" PetscInt_FMT " in the output file itself would overwrite later snapshots: give another -sph_output",
                index, count);

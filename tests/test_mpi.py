@@ -69,6 +69,14 @@ VARIANTS = [
     # the particle volume evolved: split faces, and kernel weights across a periodic end
     ("paper33 -sph_evolve volume", ["-scene", "paper33", "-sph_evolve", "volume", "-scene_refine", "0.5"]),
     ("acoustic -sph_evolve volume -sph_scheme paper (periodic, kernel)", ["-scene", "acoustic", "-sph_evolve", "volume", "-sph_scheme", "paper"]),
+    # the faces' offsets of eq. V2 per window, unwrapped across the periodic end, with jitter; a vacuum that closes
+    ("periodic streams apart across the wrap, volume, jitter", ["-scene_name", "wrap", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,5,0.4,1.4",
+                                                                "-scene_region1", "0.5,1,100,1,-5,0.4,1.4", "-scene_bc_left", "periodic",
+                                                                "-scene_bc_right", "periodic", "-ts_max_time", "0.05", "-sph_evolve", "volume",
+                                                                "-scene_jitter", "0.02,3"]),
+    ("a vacuum that closes, volume", ["-scene_name", "closing", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,0,1,1.4",
+                                      "-scene_region1", "0.5,1,100,1,10,0.1,1.4", "-scene_bc_left", "wall", "-scene_bc_right", "wall",
+                                      "-ts_max_time", "0.15", "-sph_evolve", "volume"]),
     # every rank builds only its own particles (and its halo's masses): the jitter is a function of the index
     ("toro1 jittered", ["-scene", "toro1", "-scene_jitter", "0.3,5", "-scene_refine", "0.5"]),
     # split cavitation (the periodic wrap contact opens the vacuum, the centre one collides)

@@ -82,6 +82,19 @@ T.run(BASE + VOL[:4] + ["-ts_max_steps", "80", "-sph_output", P("half_density.h5
 _, cont, _ = T.run(BASE + VOL + ["-ts_max_steps", "160", "-sph_restart", P("half_density.h5")], csv_out=True)
 diff = max(abs(a - b) / max(1.0, abs(b)) for q in ("x", "u", "rho", "p") for a, b in zip(dens[q], cont[q]))
 T.check("a density snapshot restarts a volume run: max difference to the density run %.1e < 1e-4 (the two modes' integration error)" % diff, 0 < diff < 1e-4, "")
+# ... and a volume run whose faces are kept exactly since t = 0 says so (faces_exact), so that its restart
+# keeps a vacuum split while the faces are apart: a vacuum that closes (its states stop opening it at t ~ 0.04,
+# step ~ 1400; the faces meet near t = 0.07), 1900 steps = 1500 + restart, bitwise
+CLOSING = ["-scene_name", "closing", "-scene_regions", "2", "-scene_region0", "0,0.5,100,1,0,1,1.4", "-scene_region1", "0.5,1,100,1,10,0.1,1.4",
+           "-scene_bc_left", "wall", "-scene_bc_right", "wall", "-ts_max_time", "0.15", "-sph_evolve", "volume"]
+_, full, _ = T.run(CLOSING + ["-ts_max_steps", "1900"], csv_out=True)
+T.run(CLOSING + ["-ts_max_steps", "1500", "-sph_output", P("closing.h5")])
+_, cont, _ = T.run(CLOSING + ["-ts_max_steps", "1900", "-sph_restart", P("closing.h5")], csv_out=True)
+with h5py.File(P("closing.h5"), "r") as g, h5py.File(P("half_density.h5"), "r") as h:
+    T.check("faces_exact: 1 in a volume run's file, 0 in a density run's", int(np.ravel(g.attrs["faces_exact"])[0]) == 1 and int(np.ravel(h.attrs["faces_exact"])[0]) == 0,
+            "(%s, %s)" % (g.attrs["faces_exact"], h.attrs["faces_exact"]))
+diff = max(abs(a - b) / max(1.0, abs(b)) for q in ("x", "u", "rho", "p") for a, b in zip(full[q], cont[q]))
+T.check("restart, a vacuum that closes (volume): 1900 steps = 1500 + restart for 400, max difference %.1e <= 0" % diff, diff == 0, "")
 with h5py.File(P("half.h5"), "r") as g:
     K = len(g["time"])
 _, _, proc = T.run(["-scene", "paper32", "-scene_refine", "0.25", "-sph_restart", P("half.h5")], expect_fail=True)

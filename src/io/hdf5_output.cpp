@@ -126,6 +126,8 @@ PetscErrorCode Hdf5Output::Write(Vec U, PetscReal t, PetscInt step, PetscReal dt
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "bc_right", PETSC_STRING, BCTypes[sph->domain_right]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "energy", PETSC_STRING, EnergyModes[sph->scheme.energy]));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "evolve", PETSC_STRING, EvolveModes[sph->scheme.evolve]));
+    const PetscInt faces_exact = sph->faces_exact; // the faces kept exactly since t = 0 (a restart may continue them)
+    PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "faces_exact", PETSC_INT, &faces_exact));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "config", PETSC_STRING, config_.c_str()));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "options", PETSC_STRING, options));
     PetscCall(PetscViewerHDF5WriteAttribute(v, "/", "version", PETSC_STRING, CSPH_VERSION));
@@ -210,7 +212,7 @@ PetscErrorCode Hdf5ReadTimes(MPI_Comm comm, const std::string &path, std::vector
 }
 
 PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt K, const SPHContext *sph, Vec U, SnapshotTime *when, PetscInt *index,
-                                PetscInt *count) {
+                                PetscInt *count, bool *faces_exact) {
   std::vector<SnapshotTime> times;
   PetscViewer v;
   PetscInt n;
@@ -235,6 +237,11 @@ PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt
   PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "energy", PETSC_STRING, nullptr, &energy));
   PetscCall(PetscViewerHDF5HasAttribute(v, "/", "evolve", &has_evolve)); // files before -sph_evolve evolved the density
   if (has_evolve) PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "evolve", PETSC_STRING, nullptr, &evolve));
+  PetscBool has_faces;
+  PetscInt file_faces = 0;
+  PetscCall(PetscViewerHDF5HasAttribute(v, "/", "faces_exact", &has_faces));
+  if (has_faces) PetscCall(PetscViewerHDF5ReadAttribute(v, "/", "faces_exact", PETSC_INT, nullptr, &file_faces));
+  *faces_exact = file_faces != 0;
   const std::string left = bc_left, right = bc_right, file_energy = energy, file_evolve = has_evolve ? evolve : EvolveModes[EVOLVE_DENSITY];
   PetscCall(PetscFree(evolve));
   PetscCall(PetscFree(bc_left));

@@ -39,9 +39,10 @@ private:
 };
 
 // Snapshot K (negative: counted from the end, -1 = the last) of FILE.h5 into U (the layout of
-// sph's -sph_energy). Refuses a file whose particles, masses, gammas or boundaries differ from sph.
+// sph's -sph_energy and -sph_evolve). Refuses a file whose particles, masses, gammas or boundaries
+// differ from sph. *faces_exact: whether the file's run kept the particles' faces exactly since t = 0.
 PetscErrorCode Hdf5ReadSnapshot(MPI_Comm comm, const std::string &path, PetscInt K, const SPHContext *sph, Vec U, SnapshotTime *when,
-                                PetscInt *index, PetscInt *count);
+                                PetscInt *index, PetscInt *count, bool *faces_exact);
 
 // The time values of all snapshots of FILE.h5.
 PetscErrorCode Hdf5ReadTimes(MPI_Comm comm, const std::string &path, std::vector<SnapshotTime> *times);

@@ -55,6 +55,20 @@ static PetscErrorCode BuildWindow(SPHContext *sph) {
     sph->gamma[w] = q.gamma;
   }
   sph->gamma_max = sph->n ? *std::max_element(sph->gamma.begin(), sph->gamma.end()) : 0;
+  sph->face_offset.clear();
+  if (sph->faces_exact) { // eq. V2 at t = 0, with the state's initial D = m/rho and the window's unwrapped positions
+    const PetscInt n = sph->n;
+    std::vector<PetscReal> x(n), D(n);
+    for (PetscInt w = 0; w < n; ++w) {
+      const PetscInt g = sph->first + w;
+      const Particle q = SceneParticle(*sph->scene, sph->global_index(w));
+      x[w] = q.x + (g < 0 ? -sph->length() : g >= N ? sph->length() : 0.0);
+      D[w] = DensityVariable(EVOLVE_VOLUME, q.rho, q.m);
+    }
+    sph->face_offset.assign((size_t)n + 1, 0.0);
+    for (PetscInt k = 1; k < n; ++k) sph->face_offset[k] = x[k] - x[k - 1] - 0.5 * (D[k - 1] + D[k]);
+    if (sph->periodic() && n > 1) sph->face_offset[n] = x[0] + sph->length() - x[n - 1] - 0.5 * (D[n - 1] + D[0]);
+  }
   for (std::vector<PetscReal> *v : {&sph->D, &sph->p, &sph->c, &sph->dp_rise, &sph->Rrho}) v->assign((size_t)sph->n, 0.0); // Rrho: also the CFL bound's work space
   sph->rho.assign(sph->scheme.evolve == EVOLVE_VOLUME ? (size_t)sph->n : 0, 0.0);
   const size_t sums = sph->scheme.weights == WEIGHTS_KERNEL ? (size_t)sph->n : 0; // the contact form keeps no pair sums
@@ -86,6 +100,9 @@ PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const Scheme &scheme,
   sph->own_lo = r * (N / P) + std::min(r, N % P);
   sph->own_hi = sph->own_lo + N / P + (r < N % P ? 1 : 0);
   sph->halo = P > 1 ? MinimumHalo(scheme) : 0;
+  // the faces stay together exactly (method.md eq. V2) where the volume's rate is the contact velocities' difference
+  sph->faces_exact = scheme.evolve == EVOLVE_VOLUME && scheme.cavitation == CAVITATION_SPLIT && scheme.weights == WEIGHTS_CONSISTENT &&
+                     scheme.motion == MOTION_CONTACT && scheme.cspm == CSPM_OFF;
   PetscCall(BuildWindow(sph));
   PetscCall(PetscLogEventRegister("SPHRHS", TS_CLASSID, &sph->ev_rhs));
   PetscCall(PetscLogEventRegister("SPHHalo", TS_CLASSID, &sph->ev_halo));
@@ -95,6 +112,11 @@ PetscErrorCode SPHSetUp(MPI_Comm comm, const Scene &scene, const Scheme &scheme,
   PetscCall(PetscLogEventRegister("SPHPairRiemann", TS_CLASSID, &sph->ev_pairs));
   PetscCall(PetscLogEventRegister("SPHCSPM", TS_CLASSID, &sph->ev_cspm));
   PetscFunctionReturn(0);
+}
+
+void SPHFacesNotExact(SPHContext *sph) {
+  sph->faces_exact = false;
+  sph->face_offset.clear();
 }
 
 PetscErrorCode SPHDestroy(SPHContext *sph) {

@@ -100,7 +100,8 @@ static inline void AcousticContact(SPHContext *sph, const PetscScalar *__restric
 // wrap contact). The pair solutions go to p_contact[k], v_contact[k]; no pair sums are accumulated.
 // Muscl: the pair states are the reconstructed contact states of reconstruct.hpp.
 // Split: -sph_cavitation split, a contact whose two states open a vacuum becomes two free surfaces, each
-// side's face at its escape velocity as at a free end (method.md §c), p* = 0.
+// side's face at its escape velocity as at a free end (method.md §c), p* = 0; with the volume evolved
+// it stays split while its faces are apart, whatever the states (SPHFacesApart).
 // Volume: -sph_evolve volume (rho from the derived array, SPHDensity).
 template <RiemannType T, bool Muscl, bool Split, bool Volume> static void ContactLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
@@ -110,9 +111,12 @@ template <RiemannType T, bool Muscl, bool Split, bool Volume> static void Contac
   SolveCounts counts;
   PetscInt64 fallbacks = 0;
   sph->split.clear();
-  auto split = [&](const PairState &L, const PairState &R, PetscInt k) {
+  // Volume: a contact whose faces are apart (SPHFacesApart) is a vacuum whatever its states, until they meet
+  const bool faces = Volume && !sph->face_offset.empty();
+  auto split = [&](const PairState &L, const PairState &R, PetscInt i, PetscInt j, PetscInt k) {
     const PetscReal du = R.u - L.u;
-    if (!(du > 0 && du >= 2 * L.c / (L.gamma - 1) + 2 * R.c / (R.gamma - 1))) return false; // Toro (2009) eq. (4.40)
+    const bool opens = du > 0 && du >= 2 * L.c / (L.gamma - 1) + 2 * R.c / (R.gamma - 1); // Toro (2009) eq. (4.40)
+    if (!opens && !(faces && SPHFacesApart(sph, u, i, j, k))) return false;
     const PairState mirror = {R.rho, -R.u, R.p, R.c, R.gamma}; // R's escape is along -x
     const PetscReal face_left = EscapeVelocity(sph->scheme.escape, L), face_right = -EscapeVelocity(sph->scheme.escape, mirror);
     p_contact[k] = 0;
@@ -129,14 +133,14 @@ template <RiemannType T, bool Muscl, bool Split, bool Volume> static void Contac
       L = {SPHDensity<Volume>(sph, u, i), u[NFIELDS * i + SU], p[i], c[i], gamma[i]};
       R = {SPHDensity<Volume>(sph, u, j), u[NFIELDS * j + SU], p[j], c[j], gamma[j]};
     }
-    if (Split && split(L, R, k)) return;
+    if (Split && split(L, R, i, j, k)) return;
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     p_contact[k] = star.p_star;
     v_contact[k] = star.u_star;
   };
   constexpr bool acoustic_first = T == RIEMANN_AUTO || T == RIEMANN_ACOUSTIC;
-  auto settle = [&](PetscInt i, PetscInt j, PetscInt k) { // after AcousticContact: the pairs it left (p* = NaN) one by one
-    if (p_contact[k] == p_contact[k]) ++counts.acoustic;
+  auto settle = [&](PetscInt i, PetscInt j, PetscInt k) { // after AcousticContact: the pairs it left (p* = NaN) one by one,
+    if (p_contact[k] == p_contact[k] && !(Split && faces && SPHFacesApart(sph, u, i, j, k))) ++counts.acoustic; // and open vacuum gaps
     else contact(i, j, k);
   };
   for (const Window &w : sph->quiet.pairs) { // the pairs with an active particle (quiescent.hpp)

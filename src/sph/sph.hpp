@@ -85,6 +85,11 @@ struct SPHContext {
   std::vector<PetscReal> dq_rho, dq_u, dq_p;      // -sph_reconstruct muscl: limited half increments (reconstruct.hpp)
   std::vector<PetscReal> inv_m_contact;           // muscl: 2/(m_{k-1} + m_k) across contact k; built once per window (BuildWindow clears it)
   std::vector<SplitContact> split;                // -sph_cavitation split: this evaluation's split contacts, in increasing k
+  // -sph_evolve volume with split cavitation: eq. V2's initial value x_k - x_{k-1} - (D_{k-1} + D_k)/2 per window
+  // contact k (k = 1 .. n-1; n the one-rank periodic wrap), from the scene, so that a contact whose faces are apart
+  // stays split until they meet (SPHFacesApart); empty unless faces_exact
+  std::vector<PetscReal> face_offset;
+  bool faces_exact = false; // the faces have been kept exactly since t = 0 (SPHSetUp; a restart may clear it)
   std::vector<Pair> pairs;
   QuiescentWindows quiet; // the particles each evaluation solves (sph/quiescent.hpp)
 
@@ -132,6 +137,18 @@ PetscErrorCode SPHEnsureHaloReach(SPHContext *sph, Vec U, const PetscScalar **u,
 PetscErrorCode SPHGetHalo(SPHContext *sph, Vec U, const PetscScalar **h);
 PetscErrorCode SPHRestoreHalo(SPHContext *sph, const PetscScalar **h);
 PetscErrorCode SPHRestoreWindow(SPHContext *sph, Vec U, const PetscScalar **u);
+
+// Restarted from a state whose faces were not kept exactly since t = 0 (-sph_evolve density before):
+// the split is decided from the states alone (method.md "Boundaries").
+void SPHFacesNotExact(SPHContext *sph);
+
+// Whether the faces of window particles i = k - 1 and j (k, or 0 across the periodic wrap k = n) are
+// apart (-sph_evolve volume, split cavitation): eq. V2's gap beyond its initial value by more than
+// 1e-6 of the two volumes (its round-off drift is ~1e-11 after thousands of steps). Needs D.
+inline bool SPHFacesApart(const SPHContext *sph, const PetscScalar *u, PetscInt i, PetscInt j, PetscInt k) {
+  const PetscReal x_j = u[NFIELDS * j + SX] + (k == sph->n ? sph->length() : 0.0), D_sum = sph->D[i] + sph->D[j];
+  return x_j - u[NFIELDS * i + SX] - 0.5 * D_sum - sph->face_offset[k] > 1e-6 * D_sum;
+}
 
 // The RHS of method.md §h: TSRHSFunction.
 PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx);

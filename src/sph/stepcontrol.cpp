@@ -49,11 +49,12 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
   const PetscReal *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
   // -sph_cavitation split: a side of a contact that opens a vacuum sees its own vacuum front, 2 c/(gamma - 1)
   // ahead of it (the larger of the two escape velocities, method.md §c), instead of |v_i - v_j|
-  const bool split = sph->scheme.cavitation == CAVITATION_SPLIT;
+  // (with the volume evolved also a contact whose faces are apart, SPHFacesApart, as the RHS splits it)
+  const bool split = sph->scheme.cavitation == CAVITATION_SPLIT, faces = !sph->face_offset.empty();
   const PetscReal gm1_max = sph->gamma_max - 1; // the window's largest gamma - 1
   auto contact = [&](PetscInt i, PetscInt j) { // j to the right of i where split (nearest neighbours)
     const PetscReal du = u[NFIELDS * j + SU] - u[NFIELDS * i + SU], dv = std::fabs(du);
-    const bool vacuum = split && OpensVacuum(du, c[i], gamma[i] - 1, c[j], gamma[j] - 1);
+    const bool vacuum = split && (OpensVacuum(du, c[i], gamma[i] - 1, c[j], gamma[j] - 1) || (faces && SPHFacesApart(sph, u, i, j, j == 0 ? n : j)));
     dv_max[i] = std::max(dv_max[i], vacuum ? 2 * c[i] / (gamma[i] - 1) : dv);
     dv_max[j] = std::max(dv_max[j], vacuum ? 2 * c[j] / (gamma[j] - 1) : dv);
     const PetscReal rho_i = StateDensity(sph->scheme.evolve, u + NFIELDS * i, sph->m[i]), rho_j = StateDensity(sph->scheme.evolve, u + NFIELDS * j, sph->m[j]);
@@ -67,13 +68,17 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
       if (w.hi <= w.lo) continue;
       contact(w.lo, w.lo + 1);
       if (w.hi - w.lo > 1) contact(w.hi - 1, w.hi);
+      bool apart_right = faces && SPHFacesApart(sph, u, w.lo, w.lo + 1, w.lo + 1); // the faces' gap, once per contact
       for (PetscInt i = w.lo + 1; i < w.hi; ++i) { // both contacts in the window: branch-free but for the rare vacuum
         const PetscReal du_left = u[NFIELDS * i + SU] - u[NFIELDS * (i - 1) + SU], du_right = u[NFIELDS * (i + 1) + SU] - u[NFIELDS * i + SU];
         PetscReal left = std::fabs(du_left), right = std::fabs(du_right);
         if (split) { // a vacuum needs du >= 2 (c_i + c_j)/(gamma_max - 1): a test that almost never passes first
           const PetscReal g = g_r[i] - 1;
-          if (du_left * gm1_max >= 2 * (c_r[i - 1] + c_r[i]) && OpensVacuum(du_left, c_r[i - 1], g_r[i - 1] - 1, c_r[i], g)) left = 2 * c_r[i] / g;
-          if (du_right * gm1_max >= 2 * (c_r[i] + c_r[i + 1]) && OpensVacuum(du_right, c_r[i], g, c_r[i + 1], g_r[i + 1] - 1)) right = 2 * c_r[i] / g;
+          const bool apart_left = apart_right;
+          apart_right = faces && SPHFacesApart(sph, u, i, i + 1, i + 1);
+          if (apart_left || (du_left * gm1_max >= 2 * (c_r[i - 1] + c_r[i]) && OpensVacuum(du_left, c_r[i - 1], g_r[i - 1] - 1, c_r[i], g))) left = 2 * c_r[i] / g;
+          if (apart_right || (du_right * gm1_max >= 2 * (c_r[i] + c_r[i + 1]) && OpensVacuum(du_right, c_r[i], g, c_r[i + 1], g_r[i + 1] - 1)))
+            right = 2 * c_r[i] / g;
         }
         const PetscReal m = left > right ? left : right;
         dv[i] = dv[i] > m ? dv[i] : m;

@@ -61,4 +61,36 @@ for u, bounds in ((5.0, {"l1_rho": 0.0103, "l1_u": 0.0417}), (20.0, {"l1_rho": 0
         D = c["m"][k] / r[k]
         T.below("%s: the innermost particle's volume ends at the centre (relative to D)" % label, abs(x[k] + 0.5 * D - 0.5) / D, 0.01)
         T.below("%s: the innermost particles' density (vacuum)" % label, r[k], 0.02)
+
+# -sph_evolve volume keeps the faces exactly (method.md eq. V2), so a contact stays split while its faces
+# are apart, whatever its states. At u = +-5 the innermost states stop opening a vacuum late in the run:
+# with rho evolved the contact re-joins (153 of 277 evaluations split), with the volume it stays split.
+s, c = S.finished("streams apart u = +-5, -sph_evolve volume", apart(5.0, ["-sph_evolve", "volume"]), l1={"l1_rho": 0.0086, "l1_u": 0.0267})
+T.check("streams apart u = +-5, volume: the centre contact split in every evaluation", s.get("split_contacts") == s.get("rhs_evals"),
+        "(%s of %s)" % (s.get("split_contacts"), s.get("rhs_evals")))
+# a vacuum that closes again: a slab at rest against a wall (p = 1) and one flying off it at u = 10 towards a
+# second wall. While the gap is open nothing crosses it: the resting slab's momentum is exactly t (its wall's
+# push; the free surface's rarefaction reaches that wall only at t = 0.42). With rho evolved the contact
+# re-joins across a gap 0.27 wide and the slabs interact through it.
+def closing(t, extra):
+    return S.scene("closing", [(0, 0.5, 100, 1.0, 0.0, 1.0, G), (0.5, 1, 100, 1.0, 10.0, 0.1, G)], bc=("wall", "wall"), t=t, extra=extra)
+
+
+def faces_gap(c):
+    D = np.array(c["m"]) / np.array(c["rho"])
+    return (c["x"][100] - 0.5 * D[100]) - (c["x"][99] + 0.5 * D[99])
+
+
+for mode in ("density", "volume"):
+    code, text, s, c, _ = S.run(closing(0.05, ["-sph_evolve", mode]))
+    P = float(np.sum(np.array(c["m"][:100]) * np.array(c["u"][:100]))) if c else float("nan")
+    print("  closing, %s, t = 0.05: resting slab's momentum %.6g (t = 0.05 while apart), faces %.4g apart" % (mode, P, faces_gap(c) if c else float("nan")))
+    if mode == "volume":
+        T.below("closing, volume, t = 0.05: |resting slab's momentum - t| (nothing crosses the open gap)", abs(P - 0.05), 1e-12)
+    else:
+        T.above("closing, density, t = 0.05: |resting slab's momentum - t| (re-joined across the gap: the contrast)", abs(P - 0.05), 1e-3)
+code, text, s, c, _ = S.run(closing(0.15, ["-sph_evolve", "volume"]))
+T.check("closing, volume, t = 0.15: finishes", code == 0 and c is not None, text[-200:] if code else "")
+if c:
+    T.below("closing, volume, t = 0.15: |faces' gap| once the slabs have met (density: 0.27)", abs(faces_gap(c)), 2e-3)
 T.finish()
