@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""-sph_skip (docs/performance.md): every shipped scene, with the default scheme, -sph_scheme paper and
--sph_reconstruct muscl, at refine 0.25, gives the same final state with -sph_skip on and off to 1e-12
+"""-sph_skip (docs/performance.md): every shipped scene, with the default scheme, -sph_scheme paper,
+-sph_reconstruct muscl and -sph_evolve volume, at refine 0.25, gives the same final state with -sph_skip on and off to 1e-12
 relative (max |on - off| / max |off| per column of the final CSV). A run whose scheme amplifies
 round-off (the paper scheme on toro3 and toro4 grows a 2e-16 change of one density to 1e-4) is held
 instead to its own round-off sensitivity: the skip changes it by no more than twice as much as a
@@ -13,7 +13,7 @@ import subprocess
 import csphtest as T
 
 COLS = ("x", "rho", "u", "p", "e")
-VARIANTS = (("default", []), ("paper", ["-sph_scheme", "paper"]), ("muscl", ["-sph_reconstruct", "muscl"]))
+VARIANTS = (("default", []), ("paper", ["-sph_scheme", "paper"]), ("muscl", ["-sph_reconstruct", "muscl"]), ("volume", ["-sph_evolve", "volume"]))
 
 
 def diff(a, b):
