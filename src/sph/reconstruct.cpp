@@ -88,8 +88,8 @@ void SPHReconstruct(SPHContext *sph, const PetscScalar *u) {
     sph->inv_m_contact.assign(n + 1, 0.0);
     for (size_t k = 1; k < n; ++k) sph->inv_m_contact[k] = 2.0 / (sph->m[k - 1] + sph->m[k]);
   }
+  const bool volume = sph->scheme.evolve == EVOLVE_VOLUME;
   for (const Window &w : sph->quiet.near) { // the particles of the pairs solved (all of them without skipping)
-    const bool volume = sph->scheme.evolve == EVOLVE_VOLUME;
     switch (sph->scheme.limiter) {
     case LIMITER_MINMOD: volume ? Slopes<LIMITER_MINMOD, true>(sph, u, w.lo, w.hi) : Slopes<LIMITER_MINMOD, false>(sph, u, w.lo, w.hi); break;
     case LIMITER_VANLEER: volume ? Slopes<LIMITER_VANLEER, true>(sph, u, w.lo, w.hi) : Slopes<LIMITER_VANLEER, false>(sph, u, w.lo, w.hi); break;

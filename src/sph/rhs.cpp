@@ -21,7 +21,6 @@ namespace csph {
 // Kernel weights (the paper and contact schemes): the pairs of SPHFindPairs, the particles' own states.
 template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar *u) {
   const PetscReal *D = sph->D.data(), *p = sph->p.data(), *c = sph->c.data(), *gamma = sph->gamma.data();
-  const bool volume = sph->scheme.evolve == EVOLVE_VOLUME; // kernel weights: a predictable branch beside the kernel's cost
   PetscReal *B = sph->B.data(), *S = sph->S.data(), *Rrho = sph->Rrho.data(), *P = sph->P.data(), *Re = sph->Re.data(), *RE = sph->RE.data();
   PetscReal *vstar_left = sph->vstar_left.data(), *vstar_right = sph->vstar_right.data();
   const PetscReal sw = sph->scheme.riemann_switch;
@@ -30,8 +29,8 @@ template <RiemannType T> static void PairLoop(SPHContext *sph, const PetscScalar
   for (const Pair &pr : sph->pairs) {
     const PetscInt i = pr.i, j = pr.j;
     const PetscReal r = pr.r, v_i = u[NFIELDS * i + SU], v_j = u[NFIELDS * j + SU];
-    const PairState L = {volume ? SPHDensity<true>(sph, u, i) : SPHDensity<false>(sph, u, i), v_i, p[i], c[i], gamma[i]};
-    const PairState R = {volume ? SPHDensity<true>(sph, u, j) : SPHDensity<false>(sph, u, j), v_j, p[j], c[j], gamma[j]};
+    const PairState L = {SPHDensity(sph, u, i), v_i, p[i], c[i], gamma[i]};
+    const PairState R = {SPHDensity(sph, u, j), v_j, p[j], c[j], gamma[j]};
     const PairStar star = SolvePair<T>(L, R, sw, counts, newton);
     const PetscReal v_star = star.u_star, p_star = star.p_star; // s = +1: lab frame = pair frame
     const PetscReal dW = kernel_dw(r, 0.5 * (D[i] + D[j]));     // W'(r_ij, h_ij)
@@ -272,7 +271,7 @@ static void BoundaryPartner(SPHContext *sph, const PetscScalar *u, int side) {
   const PetscInt b = side == 0 ? 0 : sph->n - 1;
   const PetscReal s = side == 0 ? -1.0 : 1.0;
   const PetscReal v_b = u[NFIELDS * b + SU];
-  const PairState Sb = {StateDensity(sph->scheme.evolve, u + NFIELDS * b, sph->m[b]), s * v_b, sph->p[b], sph->c[b], sph->gamma[b]};
+  const PairState Sb = {SPHDensity(sph, u, b), s * v_b, sph->p[b], sph->c[b], sph->gamma[b]};
   PetscReal p_star, v_star;
   if (bc == BC_FREE) {
     p_star = 0;
@@ -402,7 +401,7 @@ PetscErrorCode SPHRHSFunction(TS ts, PetscReal t, Vec U, Vec F, void *ctx) {
       for (PetscInt i = std::max(w.lo, sph->own_begin); i < std::min(w.hi, sph->own_end); ++i) { // the halo's rates belong to other ranks
         const PetscScalar *s = u + NFIELDS * i;
         PetscScalar *fi = f + NFIELDS * (i - sph->own_begin);
-        const PetscReal rho = volume ? SPHDensity<true>(sph, u, i) : SPHDensity<false>(sph, u, i), v = s[SU];
+        const PetscReal rho = SPHDensity(sph, u, i), v = s[SU];
         const bool normalise = cspm == CSPM_ALL || (cspm == CSPM_BOUNDARY && has_ends && (i == 0 || i == n - 1));
         PetscReal drho, dv, de, dE;
         if (normalise) {

@@ -116,6 +116,11 @@ struct SPHContext {
 template <bool Volume> inline PetscReal SPHDensity(const SPHContext *sph, const PetscScalar *u, PetscInt i) {
   return Volume ? sph->rho[i] : u[NFIELDS * i + SRHO];
 }
+// The same, chosen at run time: outside the hot loops (boundaries, the CFL bound's end contacts, the
+// kernel-weight schemes, whose kernel costs far more than the branch).
+inline PetscReal SPHDensity(const SPHContext *sph, const PetscScalar *u, PetscInt i) {
+  return sph->scheme.evolve == EVOLVE_VOLUME ? SPHDensity<true>(sph, u, i) : SPHDensity<false>(sph, u, i);
+}
 
 // Distributes the scene's particles over the ranks of comm by index (own_lo, own_hi), sets up the
 // halo window with its masses, gammas and boundaries, and registers log events. Keeps a pointer

@@ -57,7 +57,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     const bool vacuum = split && (OpensVacuum(du, c[i], gamma[i] - 1, c[j], gamma[j] - 1) || (faces && SPHFacesApart(sph, u, i, j, j == 0 ? n : j)));
     dv_max[i] = std::max(dv_max[i], vacuum ? 2 * c[i] / (gamma[i] - 1) : dv);
     dv_max[j] = std::max(dv_max[j], vacuum ? 2 * c[j] / (gamma[j] - 1) : dv);
-    const PetscReal rho_i = StateDensity(sph->scheme.evolve, u + NFIELDS * i, sph->m[i]), rho_j = StateDensity(sph->scheme.evolve, u + NFIELDS * j, sph->m[j]);
+    const PetscReal rho_i = SPHDensity(sph, u, i), rho_j = SPHDensity(sph, u, j);
     dp_rise[i] = std::max(dp_rise[i], PressureRise(p[i], rho_i, c[i], gamma[i], p[j], c[j], gamma[j], dv));
     dp_rise[j] = std::max(dp_rise[j], PressureRise(p[j], rho_j, c[j], gamma[j], p[i], c[i], gamma[i], dv));
   };
@@ -106,7 +106,7 @@ PetscErrorCode SPHStableDt(TS ts, Vec U, PetscReal *dt_max, void *ctx) {
     const PetscReal v_b = u[NFIELDS * b + SU];
     PetscReal dv = 0;
     if (bc == BC_FREE && sph->scheme.free_surface == FREE_SURFACE_PARTNER) {
-      const PairState Sb = {StateDensity(sph->scheme.evolve, u + NFIELDS * b, sph->m[b]), 0.0, sph->p[b], sph->c[b], sph->gamma[b]};
+      const PairState Sb = {SPHDensity(sph, u, b), 0.0, sph->p[b], sph->c[b], sph->gamma[b]};
       dv = EscapeVelocity(sph->scheme.escape, Sb);
     } else if (bc == BC_WALL) dv = 2 * std::fabs(v_b);
     dv_max[b] = std::max(dv_max[b], dv);
